@@ -1,0 +1,2 @@
+add_executable(evaluate_extraction evaluate_extraction.cpp)
+target_link_libraries(evaluate_extraction PRIVATE Relief_synthetic)

@@ -1,0 +1,403 @@
+// Copyright (c) 2026 CGAL Relief contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The numerical stages of relief extraction on Mesh_arrays. The public headers
+// translate face graphs and property maps to and from these functions.
+
+#ifndef CGAL_RELIEF_INTERNAL_EXTRACTION_CORE_H
+#define CGAL_RELIEF_INTERNAL_EXTRACTION_CORE_H
+
+#include <CGAL/Relief/internal/gaussian_mixture.h>
+#include <CGAL/Relief/internal/linear_systems.h>
+#include <CGAL/Relief/internal/mesh_arrays.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Relief {
+namespace internal {
+
+constexpr double pi = 3.14159265358979323846;
+
+struct Normal_smoothing_output
+{
+  std::vector<Vec3> normals;        // smoothed unit normals
+  std::vector<char> reliable;       // vertices whose normal constrained the smoothing
+  std::size_t number_of_reliable = 0;
+  Solve_status status;
+};
+
+/// Length below which a shape counts as detail to smooth away. Default: half the
+/// bounding-box diagonal: the relief does not reach the region's boundary, so
+/// none of its features is wider than about half the region.
+inline double effective_smoothing_scale(const Mesh_arrays& m, double requested)
+{
+    return requested > 0. ? requested : 0.5 * bounding_box_diagonal(m.points);
+}
+
+/// Section 3.1, eq. (1)-(3), with weights made independent of the resolution.
+///
+/// Eq. (1) filters V with (L^T L + A)^-1 A. For a mode of wavelength w the
+/// normalised uniform Laplacian has eigenvalue ~ (pi h / w)^2, so alpha =
+/// (pi h / scale)^4 puts the cut-off at wavelength `scale` whatever the edge
+/// length h. The paper's 1 / sum ||n_j - n_i||^2 survives as a factor in (0, 1],
+/// relative to the normal variation a base curved at that scale would show.
+/// Eq. (3): reliable normals are hard constraints (the limit of the paper's
+/// large weight w), and the rest minimise ||L N||^2.
+template <typename Solver>
+Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, double reliable_cosine,
+                                            int erosion_rings, const std::vector<char>* forced_unreliable,
+                                            Solver& solver)
+{
+  Normal_smoothing_output out;
+  const std::size_t n = m.number_of_vertices();
+  const double h = m.mean_edge_length;
+  const std::vector<Vec3> normals = vertex_normals(m, m.points);
+
+  const double cutoff = std::pow(pi * h / scale, 4);
+  // normal variation over a 1-ring (valence 6) of a surface bent at radius `scale`
+  const double base_variation = 6. * std::pow(h / scale, 2);
+  std::vector<char> pinned(n, 0);
+  Sparse L = uniform_laplacian(m);
+  Sparse A = Sparse(L.transpose()) * L;
+  Eigen::MatrixXd X = to_matrix(m.points), B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
+  std::vector<Eigen::Triplet<double> > diag;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(m.on_border[i] || m.valence(i) == 0)
+    {
+      pinned[i] = 1;
+      continue;
+    }
+    double variation = 0.;
+    for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+      variation += (normals[m.ring[k]] - normals[i]).squaredNorm();
+    const double alpha = cutoff * base_variation / (base_variation + variation);
+    diag.emplace_back(int(i), int(i), alpha);
+    B.row(Eigen::Index(i)) = alpha * X.row(Eigen::Index(i));
+  }
+  Sparse D(static_cast<int>(n), static_cast<int>(n));
+  D.setFromTriplets(diag.begin(), diag.end());
+  A += D;
+  out.status = solve_pinned(A, B, pinned, X, solver);
+  if(!out.status.success)
+    return out;
+  const std::vector<Vec3> smoothed_normals = vertex_normals(m, to_points(X));
+
+  std::vector<char> reliable(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    reliable[i] = (m.valence(i) > 0 && normals[i].dot(smoothed_normals[i]) >= reliable_cosine) ? 1 : 0;
+  if(forced_unreliable != nullptr)
+    for(std::size_t i = 0; i < n; ++i)
+      if((*forced_unreliable)[i])
+        reliable[i] = 0;
+  reliable = dilate(m, reliable, erosion_rings, false);
+  for(std::size_t i = 0; i < n; ++i)
+    if(m.valence(i) == 0)
+      reliable[i] = 1; // isolated: nothing to smooth, keep its own normal
+
+  out.number_of_reliable = std::size_t(std::count(reliable.begin(), reliable.end(), 1));
+  Eigen::MatrixXd N = to_matrix(normals);
+  if(out.number_of_reliable == 0 || !every_free_component_is_anchored(m, reliable))
+  {
+    out.status.success = false;
+    out.status.reason = "no reliable normals anchor part of the surface (the whole region looks like relief)";
+    return out;
+  }
+  out.status = solve_pinned(A - D, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), reliable, N, solver);
+  if(!out.status.success)
+    return out;
+  out.normals.resize(n);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    Vec3 v = N.row(Eigen::Index(i)).transpose();
+    const double l = v.norm();
+    out.normals[i] = l > 1e-12 ? Vec3(v / l) : normals[i];
+  }
+  out.reliable.swap(reliable);
+  return out;
+}
+
+/// Section 3.2: rotate every triangle onto the smoothed normal field and stitch
+/// the triangles back together by least squares (a Poisson system on the edge
+/// vectors), the pinned vertices keeping their input positions.
+template <typename Solver>
+Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>& smoothed,
+                                   const std::vector<char>& fixed, std::vector<Vec3>& base, Solver& solver)
+{
+  const std::size_t n = m.number_of_vertices();
+  std::vector<char> pinned = fixed;
+  for(std::size_t i = 0; i < n; ++i)
+    if(m.valence(i) == 0)
+      pinned[i] = 1;
+  Solve_status status;
+  if(std::find(fixed.begin(), fixed.end(), 1) == fixed.end() || !every_free_component_is_anchored(m, pinned))
+  {
+    status.success = false;
+    status.reason = "no fixed vertex anchors the base surface (a closed mesh needs a region of interest)";
+    return status;
+  }
+  std::vector<Eigen::Triplet<double> > t;
+  t.reserve(12 * m.faces.size());
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+  {
+    const auto& tri = m.faces[f];
+    Vec3 from = face_normal(m, m.points, f);
+    Vec3 to = smoothed[tri[0]] + smoothed[tri[1]] + smoothed[tri[2]];
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    if(from.norm() > 0. && to.norm() > 0.)
+      R = Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix();
+    for(int k = 0; k < 3; ++k)
+    {
+      const std::size_t a = tri[std::size_t(k)], b = tri[std::size_t((k + 1) % 3)];
+      const Vec3 g = R * (m.points[b] - m.points[a]);
+      t.emplace_back(int(a), int(a), 1.);
+      t.emplace_back(int(b), int(b), 1.);
+      t.emplace_back(int(a), int(b), -1.);
+      t.emplace_back(int(b), int(a), -1.);
+      B.row(Eigen::Index(a)) -= g.transpose();
+      B.row(Eigen::Index(b)) += g.transpose();
+    }
+  }
+  Sparse A(static_cast<int>(n), static_cast<int>(n));
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::MatrixXd X = to_matrix(m.points);
+  status = solve_pinned(A, B, pinned, X, solver);
+  if(status.success)
+    base = to_points(X);
+  return status;
+}
+
+/// Replaces the base inside `region` by a surface that continues the base
+/// around it. The normals are filled first: inside the region they minimise
+/// ||L N||^2 with the normals around it fixed (eq. (3) with the region as the
+/// unreliable set). Then every edge is projected onto the tangent plane of its
+/// face's filled normal, which maps a relief edge to its footprint on the base,
+/// and the projected edges are integrated by a Poisson system pinned outside the
+/// region (Section 3.2 with projection instead of rotation, so that the lengths
+/// are those of the base and not of the relief's slopes). Filling normals rather
+/// than positions reproduces spheres and cylinders to high order: their normals
+/// are nearly linear, while their positions are not. Border vertices never move.
+template <typename Solver>
+Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& region, std::vector<Vec3>& base,
+                            Solver& solver)
+{
+  const std::size_t n = m.number_of_vertices();
+  std::vector<char> pinned(n, 1);
+  for(std::size_t i = 0; i < n; ++i)
+    if(region[i] && !m.on_border[i] && m.valence(i) > 0)
+      pinned[i] = 0;
+  Solve_status status;
+  if(!every_free_component_is_anchored(m, pinned))
+  {
+    status.success = false;
+    status.reason = "the region to fill covers a whole connected component: nothing anchors the base there";
+    return status;
+  }
+  Sparse L = uniform_laplacian(m);
+  Sparse A = Sparse(L.transpose()) * L;
+  Eigen::MatrixXd N = to_matrix(vertex_normals(m, base));
+  status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, N, solver);
+  if(!status.success)
+    return status;
+  std::vector<Eigen::Triplet<double> > t;
+  t.reserve(12 * m.faces.size());
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
+  for(const auto& tri : m.faces)
+  {
+    Vec3 nf = (N.row(Eigen::Index(tri[0])) + N.row(Eigen::Index(tri[1])) + N.row(Eigen::Index(tri[2]))).transpose();
+    const double len = nf.norm();
+    if(len > 0.)
+      nf /= len;
+    for(int k = 0; k < 3; ++k)
+    {
+      const std::size_t a = tri[std::size_t(k)], b = tri[std::size_t((k + 1) % 3)];
+      Vec3 g = base[b] - base[a];
+      g -= g.dot(nf) * nf;
+      t.emplace_back(int(a), int(a), 1.);
+      t.emplace_back(int(b), int(b), 1.);
+      t.emplace_back(int(a), int(b), -1.);
+      t.emplace_back(int(b), int(a), -1.);
+      B.row(Eigen::Index(a)) -= g.transpose();
+      B.row(Eigen::Index(b)) += g.transpose();
+    }
+  }
+  Sparse P(static_cast<int>(n), static_cast<int>(n));
+  P.setFromTriplets(t.begin(), t.end());
+  Eigen::MatrixXd X = to_matrix(base);
+  status = solve_pinned(P, B, pinned, X, solver);
+  if(status.success)
+    base = to_points(X);
+  return status;
+}
+
+/// Signed distance of every vertex to the base surface: the closest point on
+/// the base triangles (the limit of an MLS projection onto a piecewise-linear
+/// surface), signed by the interpolated base normal at that point.
+inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<Vec3>& base,
+                                        std::vector<Vec3>* base_normals_out = nullptr)
+{
+  using K = CGAL::Simple_cartesian<double>;
+  using Triangle = K::Triangle_3;
+  using Iterator = std::vector<Triangle>::const_iterator;
+  using Primitive = CGAL::AABB_triangle_primitive<K, Iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> >;
+
+  const std::size_t n = m.number_of_vertices();
+  std::vector<double> h(n, 0.);
+  if(m.faces.empty())
+    return h;
+  const std::vector<Vec3> nb = vertex_normals(m, base);
+  if(base_normals_out != nullptr)
+    *base_normals_out = nb;
+  std::vector<Triangle> triangles;
+  triangles.reserve(m.faces.size());
+  auto P = [](const Vec3& v) { return K::Point_3(v.x(), v.y(), v.z()); };
+  for(const auto& f : m.faces)
+    triangles.emplace_back(P(base[f[0]]), P(base[f[1]]), P(base[f[2]]));
+  Tree tree(triangles.begin(), triangles.end());
+  tree.accelerate_distance_queries();
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(m.valence(i) == 0)
+      continue;
+    const auto hit = tree.closest_point_and_primitive(P(m.points[i]));
+    const Vec3 c(hit.first.x(), hit.first.y(), hit.first.z());
+    const std::size_t f = std::size_t(hit.second - triangles.cbegin());
+    const auto& t = m.faces[f];
+    // barycentric coordinates of the closest point, for a smooth normal
+    const Vec3 e0 = base[t[1]] - base[t[0]], e1 = base[t[2]] - base[t[0]], d = c - base[t[0]];
+    const double a00 = e0.dot(e0), a01 = e0.dot(e1), a11 = e1.dot(e1);
+    const double det = a00 * a11 - a01 * a01;
+    Vec3 normal = nb[t[0]] + nb[t[1]] + nb[t[2]];
+    if(det > 0.)
+    {
+      const double b1 = (a11 * e0.dot(d) - a01 * e1.dot(d)) / det;
+      const double b2 = (a00 * e1.dot(d) - a01 * e0.dot(d)) / det;
+      normal = (1. - b1 - b2) * nb[t[0]] + b1 * nb[t[1]] + b2 * nb[t[2]];
+    }
+    const Vec3 offset = m.points[i] - c;
+    const double dist = offset.norm();
+    h[i] = offset.dot(normal) >= 0. ? dist : -dist;
+  }
+  return h;
+}
+
+enum Orientation_choice { AUTOMATIC_ORIENTATION = 0, RAISED_ORIENTATION = 1, LOWERED_ORIENTATION = -1 };
+
+struct Segmentation_output
+{
+  double threshold = 0.;   // on the signed height: relief is h > t (raised) or h < t (lowered)
+  int orientation = 1;     // +1 raised, -1 lowered
+  Mixture_fit mixture;     // fitted on orientation * height
+  std::vector<char> relief;
+  std::size_t number_of_relief = 0;
+  bool user_threshold = false;
+};
+
+/// Heights below this fraction of the height range are at the level of the
+/// base's own discretisation error; the mixture's deviations never go below it.
+constexpr double relative_sigma_floor = 1e-3;
+
+inline int detect_orientation(const std::vector<double>& h, const std::vector<char>& active)
+{
+  double up = 0., down = 0.;
+  for(std::size_t i = 0; i < h.size(); ++i)
+    if(active[i])
+    {
+      up += std::max(h[i], 0.);
+      down += std::max(-h[i], 0.);
+    }
+  return down > up ? -1 : 1;
+}
+
+/// Labels the `active` vertices. `background_sigma` is a measured spread of the
+/// background heights (fill error, noise) below which no deviation of the
+/// mixture may go; 0 when unknown.
+inline Segmentation_output segment_core(const std::vector<double>& h, const std::vector<char>& active,
+                                        int orientation_choice, double user_threshold, double background_sigma = 0.)
+{
+  Segmentation_output out;
+  const std::vector<char>& fit_set = active;
+  out.orientation = orientation_choice == AUTOMATIC_ORIENTATION ? detect_orientation(h, fit_set) : orientation_choice;
+  std::vector<double> g;
+  g.reserve(h.size());
+  double lo = std::numeric_limits<double>::max(), hi = -lo;
+  for(std::size_t i = 0; i < h.size(); ++i)
+    if(active[i] && fit_set[i])
+    {
+      g.push_back(out.orientation * h[i]);
+      lo = std::min(lo, g.back());
+      hi = std::max(hi, g.back());
+    }
+  out.relief.assign(h.size(), 0);
+  if(g.empty())
+    return out;
+  out.mixture = fit_two_gaussians(g, std::max(relative_sigma_floor * std::max(hi - lo, 0.), background_sigma));
+  double t;
+  if(std::isfinite(user_threshold))
+  {
+    out.user_threshold = true;
+    t = user_threshold; // a magnitude along the relief's direction
+  }
+  else if(out.mixture.has_relief_component)
+    t = mixture_intersection(out.mixture);
+  else
+    t = std::numeric_limits<double>::infinity();
+  out.threshold = out.orientation * t;
+  for(std::size_t i = 0; i < h.size(); ++i)
+    if(active[i] && out.orientation * h[i] > t)
+    {
+      out.relief[i] = 1;
+      ++out.number_of_relief;
+    }
+  return out;
+}
+
+struct Extraction_options
+{
+  double smoothing_scale = 0.;          // <= 0: automatic
+  double reliable_normal_cosine = 0.99; // the paper's fixed threshold
+  int reliable_erosion_rings = 2;
+  int region_dilation_rings = 2;
+  int refinement_iterations = 12;
+  int orientation = AUTOMATIC_ORIENTATION;
+  double height_threshold = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct Stage_times
+{
+  double smooth_normals = 0., reconstruct_base = 0., compute_heights = 0., segment = 0., refine = 0.;
+  double total() const { return smooth_normals + reconstruct_base + compute_heights + segment + refine; }
+};
+
+struct Extraction_output
+{
+  Solve_status status;
+  std::vector<Vec3> normals;
+  std::vector<char> reliable;
+  std::vector<Vec3> base;
+  std::vector<Vec3> base_normals;
+  std::vector<double> heights;
+  std::vector<char> filled_region;
+  Segmentation_output segmentation;
+  int refinement_rounds = 0;
+  Stage_times times;
+};
+
+} // namespace internal
+} // namespace Relief
+} // namespace CGAL
+
+#endif // CGAL_RELIEF_INTERNAL_EXTRACTION_CORE_H

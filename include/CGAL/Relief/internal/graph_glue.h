@@ -1,0 +1,80 @@
+// Copyright (c) 2026 CGAL Relief contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What every public function does first: number the vertices, copy the mesh
+// into arrays through the vertex point map, and pick the solver.
+
+#ifndef CGAL_RELIEF_INTERNAL_GRAPH_GLUE_H
+#define CGAL_RELIEF_INTERNAL_GRAPH_GLUE_H
+
+#include <CGAL/Relief/parameters.h>
+#include <CGAL/Relief/internal/linear_systems.h>
+#include <CGAL/Relief/internal/mesh_arrays.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace CGAL {
+namespace Relief {
+namespace internal {
+
+template <typename TriangleMesh>
+struct Mesh_context
+{
+  Vertex_numbering<TriangleMesh> number;
+  Mesh_arrays arrays;
+  std::string error; // empty when the mesh could be read
+
+  template <typename VertexPointMap>
+  Mesh_context(const TriangleMesh& tm, VertexPointMap vpm) : number(tm)
+  {
+    try
+    {
+      arrays = make_mesh_arrays(tm, vpm, number);
+    }
+    catch(const std::invalid_argument& e)
+    {
+      error = e.what();
+    }
+  }
+  bool ok() const { return error.empty(); }
+};
+
+template <typename NamedParameters>
+using Solver_type =
+  typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::sparse_linear_solver_t, NamedParameters,
+                                                     Default_solver>::type;
+
+template <typename NamedParameters>
+Solver_type<NamedParameters> get_solver(const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  return choose_parameter<Solver_type<NamedParameters> >(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
+}
+
+template <typename TriangleMesh, typename NamedParameters>
+auto vertex_point_map(const TriangleMesh& tm, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  return choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                          get_const_property_map(CGAL::vertex_point, tm));
+}
+
+/// Writes a per-vertex array into a property map, if one was given.
+template <typename TriangleMesh, typename Map, typename Values, typename Convert>
+void write_map(const Vertex_numbering<TriangleMesh>& number, Map map, const Values& values, Convert convert)
+{
+  for(std::size_t i = 0; i < number.size(); ++i)
+    put(map, number[i], convert(values[i]));
+}
+
+} // namespace internal
+} // namespace Relief
+} // namespace CGAL
+
+#endif // CGAL_RELIEF_INTERNAL_GRAPH_GLUE_H

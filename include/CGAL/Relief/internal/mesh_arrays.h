@@ -1,0 +1,211 @@
+// Copyright (c) 2026 CGAL Relief contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Every stage works on a compact indexed copy of the face graph (positions,
+// triangles, 1-rings): one conversion per call instead of property-map lookups
+// in inner loops, and the numerical code stays independent of the graph model.
+
+#ifndef CGAL_RELIEF_INTERNAL_MESH_ARRAYS_H
+#define CGAL_RELIEF_INTERNAL_MESH_ARRAYS_H
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/number_utils.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Relief {
+namespace internal {
+
+using Vec3 = Eigen::Vector3d;
+
+struct Mesh_arrays
+{
+  std::vector<Vec3> points;
+  std::vector<std::array<std::size_t, 3> > faces;
+  // 1-ring of vertex i: ring[ring_begin[i] .. ring_begin[i+1])
+  std::vector<std::size_t> ring_begin;
+  std::vector<std::size_t> ring;
+  std::vector<char> on_border;
+  double mean_edge_length = 0.;
+
+  std::size_t number_of_vertices() const { return points.size(); }
+  std::size_t valence(std::size_t i) const { return ring_begin[i + 1] - ring_begin[i]; }
+  bool has_border() const { return std::find(on_border.begin(), on_border.end(), 1) != on_border.end(); }
+};
+
+/// Maps the vertices of a face graph to 0..n-1 in the order of `vertices(g)`.
+template <typename Graph>
+class Vertex_numbering
+{
+public:
+  using vertex_descriptor = typename boost::graph_traits<Graph>::vertex_descriptor;
+  using Index_map = typename boost::property_map<Graph, CGAL::dynamic_vertex_property_t<std::size_t> >::const_type;
+
+  explicit Vertex_numbering(const Graph& g)
+    : m_index(get(CGAL::dynamic_vertex_property_t<std::size_t>(), g))
+  {
+    m_vertices.reserve(num_vertices(g));
+    for(vertex_descriptor v : vertices(g))
+    {
+      put(m_index, v, m_vertices.size());
+      m_vertices.push_back(v);
+    }
+  }
+
+  std::size_t size() const { return m_vertices.size(); }
+  std::size_t operator()(vertex_descriptor v) const { return get(m_index, v); }
+  vertex_descriptor operator[](std::size_t i) const { return m_vertices[i]; }
+  const std::vector<vertex_descriptor>& descriptors() const { return m_vertices; }
+
+private:
+  Index_map m_index;
+  std::vector<vertex_descriptor> m_vertices;
+};
+
+inline void build_rings(Mesh_arrays& m)
+{
+  const std::size_t n = m.points.size();
+  std::vector<std::vector<std::size_t> > nb(n);
+  for(const auto& f : m.faces)
+    for(int k = 0; k < 3; ++k)
+    {
+      nb[f[k]].push_back(f[(k + 1) % 3]);
+      nb[f[k]].push_back(f[(k + 2) % 3]);
+    }
+  m.ring_begin.assign(n + 1, 0);
+  m.ring.clear();
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    std::sort(nb[i].begin(), nb[i].end());
+    nb[i].erase(std::unique(nb[i].begin(), nb[i].end()), nb[i].end());
+    m.ring.insert(m.ring.end(), nb[i].begin(), nb[i].end());
+    m.ring_begin[i + 1] = m.ring.size();
+  }
+  double total = 0.;
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+      if(m.ring[k] > i)
+      {
+        total += (m.points[m.ring[k]] - m.points[i]).norm();
+        ++count;
+      }
+  m.mean_edge_length = count > 0 ? total / double(count) : 0.;
+}
+
+/// Copies a triangle face graph into arrays. Throws std::invalid_argument on a
+/// face that is not a triangle or a coordinate that is not finite.
+template <typename Graph, typename VertexPointMap>
+Mesh_arrays make_mesh_arrays(const Graph& g, VertexPointMap vpm, const Vertex_numbering<Graph>& number)
+{
+  using halfedge_descriptor = typename boost::graph_traits<Graph>::halfedge_descriptor;
+  using face_descriptor = typename boost::graph_traits<Graph>::face_descriptor;
+
+  Mesh_arrays m;
+  m.points.reserve(number.size());
+  m.on_border.assign(number.size(), 0);
+  for(std::size_t i = 0; i < number.size(); ++i)
+  {
+    const auto& p = get(vpm, number[i]);
+    Vec3 q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    if(!std::isfinite(q.x()) || !std::isfinite(q.y()) || !std::isfinite(q.z()))
+      throw std::invalid_argument("vertex " + std::to_string(i) + " has a coordinate that is not finite");
+    m.points.push_back(q);
+  }
+  m.faces.reserve(num_faces(g));
+  for(face_descriptor f : faces(g))
+  {
+    halfedge_descriptor h = halfedge(f, g);
+    if(next(next(next(h, g), g), g) != h)
+      throw std::invalid_argument("the mesh has a face that is not a triangle");
+    m.faces.push_back({number(source(h, g)), number(target(h, g)), number(target(next(h, g), g))});
+  }
+  for(halfedge_descriptor h : halfedges(g))
+    if(is_border(h, g))
+    {
+      m.on_border[number(source(h, g))] = 1;
+      m.on_border[number(target(h, g))] = 1;
+    }
+  build_rings(m);
+  return m;
+}
+
+/// Grows (or, with `grow == false`, shrinks) a vertex set by `rings` 1-rings.
+inline std::vector<char> dilate(const Mesh_arrays& m, std::vector<char> set, int rings, bool grow = true)
+{
+  const char inside = grow ? 1 : 0;
+  for(int r = 0; r < rings; ++r)
+  {
+    std::vector<char> next = set;
+    for(std::size_t i = 0; i < set.size(); ++i)
+    {
+      if(set[i] == inside)
+        continue;
+      for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+        if(set[m.ring[k]] == inside)
+        {
+          next[i] = inside;
+          break;
+        }
+    }
+    set.swap(next);
+  }
+  return set;
+}
+
+inline Vec3 face_normal(const Mesh_arrays& m, const std::vector<Vec3>& pts, std::size_t f)
+{
+  const auto& t = m.faces[f];
+  return (pts[t[1]] - pts[t[0]]).cross(pts[t[2]] - pts[t[0]]);
+}
+
+/// Area-weighted vertex normals of the surface with positions `pts`.
+inline std::vector<Vec3> vertex_normals(const Mesh_arrays& m, const std::vector<Vec3>& pts)
+{
+  std::vector<Vec3> nrm(pts.size(), Vec3::Zero());
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+  {
+    const Vec3 fn = face_normal(m, pts, f);
+    for(std::size_t v : m.faces[f])
+      nrm[v] += fn;
+  }
+  for(Vec3& n : nrm)
+  {
+    const double l = n.norm();
+    if(l > 0.)
+      n /= l;
+  }
+  return nrm;
+}
+
+/// Diagonal of the axis-aligned bounding box: the length unit of scale-free defaults.
+inline double bounding_box_diagonal(const std::vector<Vec3>& pts)
+{
+  if(pts.empty())
+    return 0.;
+  Vec3 lo = pts.front(), hi = pts.front();
+  for(const Vec3& p : pts)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return (hi - lo).norm();
+}
+
+} // namespace internal
+} // namespace Relief
+} // namespace CGAL
+
+#endif // CGAL_RELIEF_INTERNAL_MESH_ARRAYS_H
