@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <string>
 
 namespace RS = Relief_synthetic;
@@ -75,7 +76,7 @@ int main(int argc, char** argv)
           c.lowered = lowered;
           c.irregular = irregular;
           c.resolution = resolution;
-          c.seed = unsigned(7 + count);
+          c.seed = unsigned(std::hash<std::string>()(c.label()) % 100000u); // same case, same mesh, whatever the filter
           if(!filter.empty() && c.label().find(filter) == std::string::npos)
             continue;
           RS::Ground_truth g = RS::generate(c);

@@ -189,9 +189,15 @@ Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>
 /// are those of the base and not of the relief's slopes). Filling normals rather
 /// than positions reproduces spheres and cylinders to high order: their normals
 /// are nearly linear, while their positions are not. Border vertices never move.
+///
+/// With `fill_positions`, the positions themselves minimise ||L X||^2 instead:
+/// less accurate on curved bases (quartic terms are lost), but a region pinned
+/// a little inside a relief's foot only lifts the base by the foot's height
+/// there, while pinned tilted normals would bend the whole fill. The extraction
+/// grows its region with this variant and makes the final base with the other.
 template <typename Solver>
 Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& region, std::vector<Vec3>& base,
-                            Solver& solver)
+                            Solver& solver, bool fill_positions = false)
 {
   const std::size_t n = m.number_of_vertices();
   std::vector<char> pinned(n, 1);
@@ -207,6 +213,14 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   }
   Sparse L = uniform_laplacian(m);
   Sparse A = Sparse(L.transpose()) * L;
+  if(fill_positions)
+  {
+    Eigen::MatrixXd X = to_matrix(base);
+    status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, X, solver);
+    if(status.success)
+      base = to_points(X);
+    return status;
+  }
   Eigen::MatrixXd N = to_matrix(vertex_normals(m, base));
   status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, N, solver);
   if(!status.success)

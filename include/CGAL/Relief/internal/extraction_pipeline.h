@@ -89,10 +89,15 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
   for(std::size_t i = 0; i < n; ++i)
     if(m.on_border[i])
       region[i] = 0;
+  // Rounds fill positions while the region grows; once it is stable (or the
+  // rounds are spent), one last round fills normals for the final base.
+  bool final_round = opt.refinement_iterations <= 1;
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
+    if(round + 1 >= opt.refinement_iterations)
+      final_round = true;
     std::vector<Vec3> base = m.points;
-    Solve_status s = fill_base_core(m, region, base, solver);
+    Solve_status s = fill_base_core(m, region, base, solver, !final_round);
     if(!s.success)
     {
       out.status = s;
@@ -151,7 +156,7 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
         }
     }
 #ifdef CGAL_RELIEF_DEBUG
-    std::fprintf(stderr, "band %g round %d region %zu relief %zu t %g mu0 %g s0 %g mu1 %g s1 %g w1 %g rim %zu orient %d\n", band_sigma, round,
+    std::fprintf(stderr, "band %g round %d final %d region %zu relief %zu t %g mu0 %g s0 %g mu1 %g s1 %g w1 %g rim %zu orient %d\n", band_sigma, round, int(final_round),
                  std::size_t(std::count(region.begin(), region.end(), 1)), seg.number_of_relief, seg.threshold, f.mean[0],
                  f.sigma[0], f.mean[1], f.sigma[1], f.weight[1],
                  std::size_t(std::count(rim_seeds.begin(), rim_seeds.end(), 1)), seg.orientation);
@@ -165,8 +170,10 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
         region[i] = 1;
         changed = true;
       }
-    if(!changed)
+    if(final_round)
       break;
+    if(!changed)
+      final_round = true;
   }
   out.times.refine = clock.lap();
   if(out.base_normals.empty())

@@ -1,0 +1,14 @@
+# The relief tool
+add_executable(relief tool/relief.cpp)
+target_link_libraries(relief PRIVATE CGAL_Relief)
+
+# Synthetic data with ground truth
+add_executable(relief_generate relief_generate.cpp)
+target_link_libraries(relief_generate PRIVATE Relief_synthetic)
+
+# One small program per public function
+foreach(example extract_relief smooth_normals reconstruct_base_surface fill_base_surface
+                compute_relief_heights segment_relief)
+  add_executable(${example}_example ${example}_example.cpp)
+  target_link_libraries(${example}_example PRIVATE Relief_synthetic)
+endforeach()

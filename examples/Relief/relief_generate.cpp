@@ -1,0 +1,123 @@
+// Copyright (c) 2026 CGAL Relief contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Writes a synthetic relief mesh with its ground truth.
+//
+//   relief_generate [--base plane|cylinder|sphere|saddle|waves] [--shape disc|ring|strokes|domes]
+//                   [--lowered] [--regular] [--resolution N] [--seed S]
+//                   -o OUT.off [--truth-heights H.txt] [--truth-labels L.txt] [--truth-base B.off]
+
+#include "synthetic/synthetic_relief.h"
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <string>
+
+namespace RS = Relief_synthetic;
+
+int main(int argc, char** argv)
+{
+  RS::Case c;
+  std::string out, truth_heights, truth_labels, truth_base;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if(a == "--base" && has_value)
+    {
+      const std::string v = argv[++i];
+      bool found = false;
+      for(RS::Base b : RS::all_bases())
+        if(RS::name(b) == v)
+        {
+          c.base = b;
+          found = true;
+        }
+      if(!found)
+      {
+        std::cerr << "relief_generate: unknown base '" << v << "'\n";
+        return 1;
+      }
+    }
+    else if(a == "--shape" && has_value)
+    {
+      const std::string v = argv[++i];
+      bool found = false;
+      for(RS::Shape s : RS::all_shapes())
+        if(RS::name(s) == v)
+        {
+          c.shape = s;
+          found = true;
+        }
+      if(!found)
+      {
+        std::cerr << "relief_generate: unknown shape '" << v << "'\n";
+        return 1;
+      }
+    }
+    else if(a == "--lowered")
+      c.lowered = true;
+    else if(a == "--regular")
+      c.irregular = false;
+    else if(a == "--resolution" && has_value)
+      c.resolution = std::atoi(argv[++i]);
+    else if(a == "--seed" && has_value)
+      c.seed = unsigned(std::strtoul(argv[++i], nullptr, 10));
+    else if(a == "-o" && has_value)
+      out = argv[++i];
+    else if(a == "--truth-heights" && has_value)
+      truth_heights = argv[++i];
+    else if(a == "--truth-labels" && has_value)
+      truth_labels = argv[++i];
+    else if(a == "--truth-base" && has_value)
+      truth_base = argv[++i];
+    else
+    {
+      std::cerr << "usage: relief_generate [--base plane|cylinder|sphere|saddle|waves] "
+                   "[--shape disc|ring|strokes|domes] [--lowered] [--regular] [--resolution N] [--seed S] "
+                   "-o OUT.off [--truth-heights H.txt] [--truth-labels L.txt] [--truth-base B.off]\n";
+      return 1;
+    }
+  }
+  if(out.empty())
+  {
+    std::cerr << "relief_generate: -o OUT.off is required\n";
+    return 1;
+  }
+  if(c.resolution < 8 || c.resolution > 4000)
+  {
+    std::cerr << "relief_generate: --resolution must be between 8 and 4000\n";
+    return 1;
+  }
+  const RS::Ground_truth g = RS::generate(c);
+  if(!CGAL::IO::write_polygon_mesh(out, g.mesh, CGAL::parameters::stream_precision(17)))
+  {
+    std::cerr << "relief_generate: cannot write '" << out << "'\n";
+    return 4;
+  }
+  if(!truth_base.empty() && !CGAL::IO::write_polygon_mesh(truth_base, g.base, CGAL::parameters::stream_precision(17)))
+  {
+    std::cerr << "relief_generate: cannot write '" << truth_base << "'\n";
+    return 4;
+  }
+  if(!truth_heights.empty())
+  {
+    std::ofstream s(truth_heights);
+    s << std::setprecision(17);
+    for(double h : g.height)
+      s << h << '\n';
+  }
+  if(!truth_labels.empty())
+  {
+    std::ofstream s(truth_labels);
+    for(int l : g.label)
+      s << l << '\n';
+  }
+  std::cout << c.label() << ": " << g.mesh.number_of_vertices() << " vertices, relief height " << g.relief_height
+            << ", written to " << out << "\n";
+  return 0;
+}

@@ -1,0 +1,203 @@
+// Copyright (c) 2026 CGAL Relief contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Reading and writing for the `relief` tool: input meshes keep the vertex
+// order of their file, and every output is written to a temporary file in the
+// target folder and renamed, so a failure never leaves a partial file.
+
+#ifndef CGAL_RELIEF_TOOL_RELIEF_IO_H
+#define CGAL_RELIEF_TOOL_RELIEF_IO_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <unistd.h>
+
+namespace Relief_tool {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+struct Input_mesh
+{
+  Mesh mesh;
+  // Surface_mesh vertex i is input vertex i, except for STL, whose facets carry
+  // their own corners: identical corners are welded in order of first appearance.
+  std::size_t number_of_input_vertices = 0;
+  bool welded = false;
+  bool triangulated = false;
+};
+
+inline std::string lower_extension(const std::string& path)
+{
+  std::string ext = std::filesystem::path(path).extension().string();
+  for(char& c : ext)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+/// Reads OFF, OBJ, PLY or STL. Returns an empty string on success, or a one-line reason.
+inline std::string read_input_mesh(const std::string& path, Input_mesh& in)
+{
+  std::error_code ec;
+  if(!std::filesystem::exists(path, ec))
+    return "cannot open '" + path + "': no such file";
+  if(std::filesystem::is_directory(path, ec))
+    return "'" + path + "' is a folder, not a mesh file";
+  const std::string ext = lower_extension(path);
+  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
+    return "'" + path + "': unsupported format '" + ext + "' (expected .off, .obj, .ply or .stl)";
+  std::ifstream probe(path, std::ios::binary);
+  if(!probe)
+    return "cannot open '" + path + "' for reading";
+  if(probe.peek() == std::ifstream::traits_type::eof())
+    return "'" + path + "' is empty";
+  probe.close();
+
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  bool read_ok = false;
+  try
+  {
+    read_ok = CGAL::IO::read_polygon_soup(path, points, polygons);
+  }
+  catch(const std::exception& e)
+  {
+    return "'" + path + "' could not be parsed: " + e.what();
+  }
+  if(!read_ok)
+    return "'" + path + "' could not be parsed as " + ext.substr(1) + " (malformed or truncated file)";
+  if(polygons.empty())
+    return "'" + path + "' has no faces";
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Point& p = points[i];
+    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      return "'" + path + "': vertex " + std::to_string(i) + " has a coordinate that is not finite";
+  }
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+  {
+    if(polygons[f].size() < 3)
+      return "'" + path + "': face " + std::to_string(f) + " has fewer than 3 vertices";
+    for(std::size_t v : polygons[f])
+      if(v >= points.size())
+        return "'" + path + "': face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
+               ", but there are only " + std::to_string(points.size());
+  }
+  in.number_of_input_vertices = points.size();
+  if(ext == ".stl")
+  {
+    std::map<std::array<double, 3>, std::size_t> index;
+    std::vector<Point> welded;
+    std::vector<std::size_t> remap(points.size());
+    for(std::size_t i = 0; i < points.size(); ++i)
+    {
+      const std::array<double, 3> key = {points[i].x(), points[i].y(), points[i].z()};
+      auto it = index.emplace(key, welded.size()).first;
+      if(it->second == welded.size())
+        welded.push_back(points[i]);
+      remap[i] = it->second;
+    }
+    for(auto& poly : polygons)
+      for(std::size_t& v : poly)
+        v = remap[v];
+    in.welded = welded.size() != points.size();
+    points.swap(welded);
+    in.number_of_input_vertices = points.size();
+  }
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    return "'" + path + "' is not a manifold, consistently oriented surface "
+           "(non-manifold edges or vertices, or faces with repeated vertices); repair it first";
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, in.mesh);
+  if(!CGAL::is_triangle_mesh(in.mesh))
+  {
+    if(!PMP::triangulate_faces(in.mesh))
+      return "'" + path + "': a polygonal face could not be triangulated";
+    in.triangulated = true;
+  }
+  if(in.mesh.number_of_vertices() != in.number_of_input_vertices)
+    return "'" + path + "': internal error, the vertex count changed while reading";
+  return std::string();
+}
+
+inline bool same_file(const std::string& a, const std::string& b)
+{
+  std::error_code ec;
+  if(std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec))
+    return std::filesystem::equivalent(a, b, ec);
+  return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+}
+
+/// An empty string when `path` can be created: its folder exists and is a folder.
+inline std::string check_output_path(const std::string& path)
+{
+  std::filesystem::path p(path);
+  std::filesystem::path dir = p.parent_path();
+  if(dir.empty())
+    dir = ".";
+  std::error_code ec;
+  if(!std::filesystem::is_directory(dir, ec))
+    return "cannot write '" + path + "': folder '" + dir.string() + "' does not exist";
+  if(std::filesystem::is_directory(p, ec))
+    return "cannot write '" + path + "': it is a folder";
+  return std::string();
+}
+
+/// Writes through `fill` into a temporary file beside `path`, then renames it.
+inline std::string write_atomically(const std::string& path, const std::function<void(std::ostream&)>& fill)
+{
+  std::filesystem::path target(path);
+  std::filesystem::path dir = target.parent_path();
+  if(dir.empty())
+    dir = ".";
+  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back('\0');
+  const int fd = mkstemp(name.data());
+  if(fd < 0)
+    return "cannot create a temporary file in '" + dir.string() + "'";
+  close(fd);
+  const std::string tmp(name.data());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if(out)
+      fill(out);
+    out.flush();
+    if(!out)
+    {
+      std::remove(tmp.c_str());
+      return "cannot write '" + path + "' (disk full or no permission?)";
+    }
+  }
+  std::error_code ec;
+  std::filesystem::permissions(tmp, std::filesystem::perms(0644), ec);
+  std::filesystem::rename(tmp, target, ec);
+  if(ec)
+  {
+    std::remove(tmp.c_str());
+    return "cannot write '" + path + "': " + ec.message();
+  }
+  return std::string();
+}
+
+} // namespace Relief_tool
+
+#endif // CGAL_RELIEF_TOOL_RELIEF_IO_H
