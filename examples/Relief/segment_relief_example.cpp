@@ -14,10 +14,9 @@ int main()
   c.shape = RS::Shape::domes;
   c.lowered = true;
   c.resolution = 60;
-  const RS::Ground_truth g = RS::generate(c);
+  RS::Ground_truth g = RS::generate(c);
   const auto heights = CGAL::make_property_map(g.height);
-  std::vector<bool> labels(g.mesh.number_of_vertices());
-  auto is_relief = CGAL::make_property_map(labels);
+  auto is_relief = g.mesh.add_property_map<RS::Mesh::Vertex_index, bool>("v:is_relief", false).first;
 
   const auto automatic = CGAL::Relief::segment_relief(g.mesh, heights, is_relief);
   std::cout << "automatic: threshold " << automatic.threshold << ", " << automatic.number_of_relief_vertices

@@ -1,0 +1,261 @@
+// Copyright (c) 2026 CGAL Relief contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The whole extraction: quality on the synthetic suite, invariance, another
+// face graph model, failure reporting, and the real meshes where available.
+
+#include <CGAL/Relief/extract_relief.h>
+
+#include "synthetic/relief_metrics.h"
+#include "synthetic/synthetic_relief.h"
+
+#include <CGAL/Aff_transformation_3.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+namespace RS = Relief_synthetic;
+namespace RP = CGAL::Relief::parameters;
+using Mesh = RS::Mesh;
+using V = Mesh::Vertex_index;
+
+namespace {
+
+constexpr int test_resolution = 70; // 4,900 vertices: strokes stay 6 samples wide
+
+struct Suite_case
+{
+  RS::Base base;
+  RS::Shape shape;
+  bool lowered;
+  bool irregular;
+};
+
+std::string case_name(const testing::TestParamInfo<Suite_case>& info)
+{
+  const Suite_case& c = info.param;
+  return RS::name(c.base) + "_" + RS::name(c.shape) + (c.lowered ? "_lowered" : "_raised") +
+         (c.irregular ? "_irregular" : "_regular");
+}
+
+std::vector<Suite_case> all_cases()
+{
+  std::vector<Suite_case> v;
+  for(RS::Base b : RS::all_bases())
+    for(RS::Shape s : RS::all_shapes())
+      for(bool lowered : {false, true})
+        for(bool irregular : {true, false})
+          v.push_back({b, s, lowered, irregular});
+  return v;
+}
+
+RS::Ground_truth make(const Suite_case& s)
+{
+  RS::Case c;
+  c.base = s.base;
+  c.shape = s.shape;
+  c.lowered = s.lowered;
+  c.irregular = s.irregular;
+  c.resolution = test_resolution;
+  c.seed = 11;
+  return RS::generate(c);
+}
+
+std::string real_data_dir()
+{
+  if(const char* env = std::getenv("RELIEF_REAL_DATA"))
+    return env;
+  return RELIEF_DEFAULT_REAL_DATA;
+}
+
+} // namespace
+
+class Synthetic_suite : public testing::TestWithParam<Suite_case>
+{
+};
+
+TEST_P(Synthetic_suite, MeetsTheQualityBar)
+{
+  const RS::Ground_truth g = make(GetParam());
+  const auto r = CGAL::Relief::extract_relief(g.mesh);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.orientation,
+            GetParam().lowered ? CGAL::Relief::Relief_orientation::lowered : CGAL::Relief::Relief_orientation::raised);
+  EXPECT_GE(RS::label_iou(r.is_relief, g.label), 0.97);
+  EXPECT_LE(RS::base_rms_error(g.base, r.base_points, g.label), 0.03 * g.relief_height);
+  // heights measured from the computed base match the true heights on the relief
+  double s = 0.;
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < g.height.size(); ++i)
+  {
+    ASSERT_TRUE(std::isfinite(r.heights[i]));
+    if(g.label[i] == 1)
+    {
+      s += (r.heights[i] - g.height[i]) * (r.heights[i] - g.height[i]);
+      ++count;
+    }
+  }
+  ASSERT_GT(count, 0u);
+  EXPECT_LE(std::sqrt(s / double(count)), 0.03 * g.relief_height);
+  EXPECT_GE(r.times.total(), 0.);
+  EXPECT_EQ(r.vertices.size(), g.mesh.number_of_vertices());
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCases, Synthetic_suite, testing::ValuesIn(all_cases()), case_name);
+
+TEST(ExtractRelief, PaperChainAloneIsWorseThanTheRefinedOne)
+{
+  // refinement_iterations(0) is the method of the paper alone; on a dome
+  // cluster it leaves the base high under the relief
+  const RS::Ground_truth g = make({RS::Base::sphere, RS::Shape::domes, false, true});
+  const auto paper = CGAL::Relief::extract_relief(g.mesh, RP::refinement_iterations(0));
+  const auto refined = CGAL::Relief::extract_relief(g.mesh);
+  ASSERT_TRUE(paper.success && refined.success);
+  EXPECT_EQ(paper.refinement_rounds, 0);
+  EXPECT_GT(refined.refinement_rounds, 0);
+  EXPECT_LT(RS::base_rms_error(g.base, refined.base_points, g.label),
+            0.5 * RS::base_rms_error(g.base, paper.base_points, g.label));
+}
+
+TEST(ExtractRelief, WritesTheOptionalPropertyMaps)
+{
+  RS::Ground_truth g = make({RS::Base::plane, RS::Shape::ring, false, true});
+  auto base = g.mesh.add_property_map<V, RS::Point>("v:b").first;
+  auto height = g.mesh.add_property_map<V, double>("v:h", 0.).first;
+  auto relief = g.mesh.add_property_map<V, bool>("v:r", false).first;
+  const auto r = CGAL::Relief::extract_relief(g.mesh, RP::base_point_map(base, RP::height_map(height, RP::is_relief_map(relief))));
+  ASSERT_TRUE(r.success);
+  std::size_t count = 0;
+  for(V v : g.mesh.vertices())
+  {
+    EXPECT_EQ(base[v], r.base_points[v]);
+    EXPECT_EQ(height[v], r.heights[v]);
+    EXPECT_EQ(bool(relief[v]), bool(r.is_relief[v]));
+    count += relief[v];
+  }
+  EXPECT_EQ(count, r.number_of_relief_vertices);
+  // the ring's inner disc is background: a hole in the relief stays a hole
+  std::size_t centre_relief = 0;
+  for(V v : g.mesh.vertices())
+    if(std::hypot(g.mesh.point(v).x() + 0.05, g.mesh.point(v).y() - 0.05) < 0.1)
+      centre_relief += relief[v];
+  EXPECT_EQ(centre_relief, 0u);
+}
+
+TEST(ExtractRelief, InvariantToSimilarityTransforms)
+{
+  const RS::Ground_truth g = make({RS::Base::cylinder, RS::Shape::strokes, false, true});
+  const auto ref = CGAL::Relief::extract_relief(g.mesh);
+  ASSERT_TRUE(ref.success);
+  const double angle = 0.7;
+  const std::vector<std::pair<std::string, CGAL::Aff_transformation_3<RS::Kernel> > > transforms = {
+    {"x1000", CGAL::Aff_transformation_3<RS::Kernel>(CGAL::SCALING, 1000.)},
+    {"x0.001", CGAL::Aff_transformation_3<RS::Kernel>(CGAL::SCALING, 0.001)},
+    {"translate", CGAL::Aff_transformation_3<RS::Kernel>(CGAL::TRANSLATION, RS::Vector(1e3, -250., 42.))},
+    {"rotate", CGAL::Aff_transformation_3<RS::Kernel>(std::cos(angle), 0., std::sin(angle), 0., 1., 0.,
+                                                      -std::sin(angle), 0., std::cos(angle))}};
+  for(const auto& t : transforms)
+  {
+    Mesh moved = g.mesh;
+    for(V v : moved.vertices())
+      moved.point(v) = t.second.transform(moved.point(v));
+    const auto r = CGAL::Relief::extract_relief(moved);
+    ASSERT_TRUE(r.success) << t.first;
+    std::size_t differ = 0;
+    double scale = t.first == "x1000" ? 1000. : (t.first == "x0.001" ? 0.001 : 1.);
+    double height_error = 0.;
+    for(std::size_t i = 0; i < r.is_relief.size(); ++i)
+    {
+      differ += r.is_relief[i] != ref.is_relief[i];
+      height_error = std::max(height_error, std::abs(r.heights[i] / scale - ref.heights[i]));
+    }
+    EXPECT_LE(differ, r.is_relief.size() / 1000) << t.first;
+    EXPECT_LE(height_error, 1e-3 * g.relief_height) << t.first;
+    EXPECT_EQ(r.orientation, ref.orientation) << t.first;
+  }
+}
+
+TEST(ExtractRelief, WorksOnPolyhedron3)
+{
+  using Polyhedron = CGAL::Polyhedron_3<RS::Kernel>;
+  const RS::Ground_truth g = make({RS::Base::saddle, RS::Shape::disc, false, true});
+  Polyhedron poly;
+  CGAL::copy_face_graph(g.mesh, poly);
+  const auto on_poly = CGAL::Relief::extract_relief(poly);
+  const auto on_sm = CGAL::Relief::extract_relief(g.mesh);
+  ASSERT_TRUE(on_poly.success) << on_poly.message;
+  ASSERT_EQ(on_poly.vertices.size(), num_vertices(poly));
+  EXPECT_EQ(on_poly.number_of_relief_vertices, on_sm.number_of_relief_vertices);
+  // the same vertex, found by its position, gets the same label and height
+  std::map<RS::Point, std::size_t> index;
+  for(V v : g.mesh.vertices())
+    index[g.mesh.point(v)] = std::size_t(v);
+  std::size_t differ = 0;
+  for(std::size_t i = 0; i < on_poly.vertices.size(); ++i)
+  {
+    const std::size_t j = index.at(on_poly.vertices[i]->point());
+    differ += on_poly.is_relief[i] != on_sm.is_relief[j];
+    EXPECT_NEAR(on_poly.heights[i], on_sm.heights[j], 1e-9);
+  }
+  EXPECT_EQ(differ, 0u);
+}
+
+TEST(ExtractRelief, ReportsAClosedMeshInsteadOfFailingSilently)
+{
+  Mesh sphere;
+  CGAL::make_icosahedron(sphere, RS::Point(0, 0, 0), 1.);
+  const auto r = CGAL::Relief::extract_relief(sphere);
+  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_TRUE(r.heights.empty());
+}
+
+TEST(ExtractRelief, ReportsNonFiniteInput)
+{
+  Mesh m = make({RS::Base::plane, RS::Shape::disc, false, false}).mesh;
+  m.point(V(10)) = RS::Point(std::nan(""), 0., 0.);
+  const auto r = CGAL::Relief::extract_relief(m);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("finite"), std::string::npos);
+}
+
+class Real_mesh : public testing::TestWithParam<std::string>
+{
+};
+
+TEST_P(Real_mesh, HeightFieldWithFlatBase)
+{
+  const std::string path = real_data_dir() + "/" + GetParam();
+  if(!std::filesystem::exists(path))
+    GTEST_SKIP() << "real data not found at " << path << " (set RELIEF_REAL_DATA to the folder of shared/data/real)";
+  Mesh mesh;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path, mesh));
+  double zmax = 0.;
+  for(V v : mesh.vertices())
+    zmax = std::max(zmax, mesh.point(v).z());
+  std::vector<int> truth;
+  Mesh plane = mesh;
+  for(V v : mesh.vertices())
+  {
+    truth.push_back(mesh.point(v).z() > 0.005 * zmax ? 1 : 0);
+    plane.point(v) = RS::Point(mesh.point(v).x(), mesh.point(v).y(), 0.);
+  }
+  const auto r = CGAL::Relief::extract_relief(mesh);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.orientation, CGAL::Relief::Relief_orientation::raised);
+  EXPECT_GE(RS::label_iou(r.is_relief, truth), 0.97);
+  EXPECT_LE(RS::base_rms_error(plane, r.base_points, truth), 0.03 * zmax);
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, Real_mesh, testing::Values("bumpy_plane.off", "dragon_relief_256.off"),
+                         [](const testing::TestParamInfo<std::string>& i) {
+                           return i.param.substr(0, i.param.find('.'));
+                         });

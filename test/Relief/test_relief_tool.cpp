@@ -1,0 +1,279 @@
+// Copyright (c) 2026 CGAL Relief contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The `relief` command-line tool: outputs, exit codes, error paths.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome
+{
+  int code;
+  std::string err;
+};
+
+class Tool : public testing::Test
+{
+protected:
+  fs::path dir;
+
+  void SetUp() override
+  {
+    dir = fs::temp_directory_path() / ("relief_tool_test_" + std::to_string(::getpid()) + "_" +
+                                       testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  std::string p(const std::string& name) const { return (dir / name).string(); }
+
+  Outcome run(const std::string& args) const
+  {
+    const std::string err_file = p("stderr.txt");
+    const std::string cmd = std::string(RELIEF_TOOL) + " " + args + " > " + p("stdout.txt") + " 2> " + err_file;
+    const int status = std::system(cmd.c_str());
+    Outcome r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err_file)};
+    return r;
+  }
+
+  static std::string slurp(const std::string& path)
+  {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+
+  static std::vector<std::string> lines(const std::string& path)
+  {
+    std::vector<std::string> v;
+    std::ifstream in(path);
+    for(std::string l; std::getline(in, l);)
+      v.push_back(l);
+    return v;
+  }
+
+  std::string generate(const std::string& args, const std::string& name)
+  {
+    const std::string cmd = std::string(RELIEF_GENERATE) + " " + args + " --resolution 50 -o " + p(name) +
+                            " --truth-labels " + p(name + ".truth") + " > /dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    return p(name);
+  }
+};
+
+} // namespace
+
+TEST_F(Tool, ExtractWritesEveryOutputInInputOrder)
+{
+  const std::string in = generate("--base sphere --shape disc", "in.off");
+  const std::string before = slurp(in);
+  const Outcome r = run("extract " + in + " -o " + p("out.ply") + " --base " + p("base.off") + " --heights " +
+                    p("h.txt") + " --labels " + p("l.txt") + " --relief-mesh " + p("r.off") + " --report " +
+                    p("rep.json") + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err; // --quiet
+  EXPECT_EQ(slurp(in), before);        // the input is never written
+
+  const auto labels = lines(p("l.txt"));
+  const auto heights = lines(p("h.txt"));
+  const auto truth = lines(in + ".truth");
+  ASSERT_EQ(labels.size(), 2500u);
+  ASSERT_EQ(heights.size(), 2500u);
+  std::size_t relief = 0, agree = 0, counted = 0;
+  double lowest_relief = 1e300, highest_background = -1e300;
+  for(std::size_t i = 0; i < labels.size(); ++i)
+  {
+    ASSERT_TRUE(labels[i] == "0" || labels[i] == "1");
+    relief += labels[i] == "1";
+    if(truth[i] != "-1")
+    {
+      ++counted;
+      agree += (labels[i] == "1") == (truth[i] == "1");
+    }
+    const double h = std::stod(heights[i]);
+    if(labels[i] == "1")
+      lowest_relief = std::min(lowest_relief, h);
+    else
+      highest_background = std::max(highest_background, h);
+  }
+  EXPECT_GT(relief, 0u);
+  EXPECT_GE(double(agree), 0.97 * double(counted));
+  // the labels are one threshold on the written heights
+  EXPECT_GT(lowest_relief, 0.);
+  EXPECT_GT(lowest_relief, highest_background);
+
+  const std::string base = slurp(p("base.off"));
+  std::istringstream bs(base);
+  std::string magic;
+  std::size_t nv = 0, nf = 0;
+  bs >> magic >> nv >> nf;
+  EXPECT_EQ(magic, "OFF");
+  EXPECT_EQ(nv, 2500u);
+  std::istringstream is(before);
+  std::size_t inv = 0, inf = 0;
+  is >> magic >> inv >> inf;
+  EXPECT_EQ(nf, inf);
+
+  std::istringstream rs(slurp(p("r.off")));
+  std::size_t rv = 0;
+  rs >> magic >> rv;
+  EXPECT_EQ(rv, relief);
+
+  const std::string ply = slurp(p("out.ply"));
+  EXPECT_NE(ply.find("property double height"), std::string::npos);
+  EXPECT_NE(ply.find("property uchar label"), std::string::npos);
+  EXPECT_NE(ply.find("property uchar red"), std::string::npos);
+
+  const std::string report = slurp(p("rep.json"));
+  EXPECT_NE(report.find("\"vertices\": 2500"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"relief_vertices\": " + std::to_string(relief)), std::string::npos) << report;
+  EXPECT_NE(report.find("\"orientation\": \"raised\""), std::string::npos);
+  EXPECT_NE(report.find("\"refine\""), std::string::npos);
+}
+
+TEST_F(Tool, DetectsALoweredRelief)
+{
+  const std::string in = generate("--shape ring --lowered", "engraved.off");
+  const Outcome r = run("extract " + in + " --report " + p("rep.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(p("rep.json")).find("\"orientation\": \"lowered\""), std::string::npos);
+}
+
+TEST_F(Tool, UserThreshold)
+{
+  const std::string in = generate("--shape domes", "domes.off");
+  ASSERT_EQ(run("extract " + in + " --labels " + p("auto.txt")).code, 0);
+  ASSERT_EQ(run("extract " + in + " --threshold 0.04 --labels " + p("high.txt") + " --report " + p("r.json")).code, 0);
+  std::size_t a = 0, h = 0;
+  for(const auto& l : lines(p("auto.txt")))
+    a += l == "1";
+  for(const auto& l : lines(p("high.txt")))
+    h += l == "1";
+  EXPECT_GT(h, 0u);
+  EXPECT_LT(h, a);
+  EXPECT_NE(slurp(p("r.json")).find("\"threshold_from_user\": true"), std::string::npos);
+}
+
+TEST_F(Tool, HelpAndUsageErrors)
+{
+  EXPECT_EQ(run("--help").code, 0);
+  EXPECT_EQ(run("extract --help").code, 0);
+  EXPECT_NE(slurp(p("stdout.txt")).find("--relief-mesh"), std::string::npos);
+  EXPECT_EQ(run("").code, 1);
+  EXPECT_EQ(run("frobnicate").code, 1);
+  EXPECT_EQ(run("extract").code, 1);
+  const std::string in = generate("", "a.off");
+  Outcome r = run("extract " + in + " --no-such-option");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--no-such-option"), std::string::npos);
+  EXPECT_EQ(run("extract " + in + " --threshold -1").code, 1);
+  EXPECT_EQ(run("extract " + in + " --threshold abc").code, 1);
+  EXPECT_EQ(run("extract " + in + " --orientation sideways").code, 1);
+  EXPECT_EQ(run("extract " + in + " -o " + p("out.off")).code, 1); // -o writes PLY
+  // the input as an output, and an output in a missing folder
+  const std::string before = slurp(in);
+  EXPECT_EQ(run("extract " + in + " --labels " + in).code, 1);
+  EXPECT_EQ(slurp(in), before);
+  r = run("extract " + in + " --labels " + p("missing/dir/l.txt"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos);
+}
+
+TEST_F(Tool, BadInputsExitWithCode2AndNoOutput)
+{
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(p(name), std::ios::binary) << text;
+    return p(name);
+  };
+  const std::vector<std::string> bad = {
+    p("missing.off"),
+    write("empty.off", ""),
+    write("garbage.off", std::string("\x01\x02\x03garbage\xff", 12)),
+    write("truncated.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n"),
+    write("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
+    write("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"),
+    write("nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"),
+    write("wrong.xyz", "0 0 0\n"),
+  };
+  for(const std::string& in : bad)
+  {
+    const Outcome r = run("extract " + in + " --labels " + p("l.txt"));
+    EXPECT_EQ(r.code, 2) << in << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err; // one line
+    EXPECT_FALSE(fs::exists(p("l.txt"))) << in;
+  }
+}
+
+TEST_F(Tool, ClosedMeshIsReportedAsAlgorithmFailure)
+{
+  std::ofstream(p("tetra.off")) << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+  const Outcome r = run("extract " + p("tetra.off") + " --labels " + p("l.txt"));
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("anchor"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(p("l.txt")));
+}
+
+TEST_F(Tool, ReadsEveryFormat)
+{
+  const std::string off = generate("--shape disc", "m.off");
+  // the same mesh as OBJ, and as STL, which the tool welds back
+  std::ifstream in(off);
+  std::string magic;
+  std::size_t nv, nf, ne;
+  in >> magic >> nv >> nf >> ne;
+  std::vector<std::array<double, 3> > pts(nv);
+  for(auto& q : pts)
+    in >> q[0] >> q[1] >> q[2];
+  std::vector<std::array<std::size_t, 3> > tris(nf);
+  for(auto& t : tris)
+  {
+    int k;
+    in >> k >> t[0] >> t[1] >> t[2];
+  }
+  {
+    std::ofstream obj(p("m.obj"));
+    obj.precision(17);
+    for(const auto& q : pts)
+      obj << "v " << q[0] << ' ' << q[1] << ' ' << q[2] << '\n';
+    for(const auto& t : tris)
+      obj << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+    std::ofstream stl(p("m.stl"));
+    stl.precision(17);
+    stl << "solid m\n";
+    for(const auto& t : tris)
+    {
+      stl << "facet normal 0 0 1\nouter loop\n";
+      for(std::size_t v : t)
+        stl << "vertex " << pts[v][0] << ' ' << pts[v][1] << ' ' << pts[v][2] << '\n';
+      stl << "endloop\nendfacet\n";
+    }
+    stl << "endsolid m\n";
+  }
+  ASSERT_EQ(run("extract " + off + " --labels " + p("off.txt")).code, 0);
+  ASSERT_EQ(run("extract " + p("m.obj") + " --labels " + p("obj.txt")).code, 0);
+  EXPECT_EQ(slurp(p("off.txt")), slurp(p("obj.txt")));
+  const Outcome r = run("extract " + p("m.stl") + " --labels " + p("stl.txt") + " --report " + p("stl.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(p("stl.json")).find("\"vertices\": " + std::to_string(nv)), std::string::npos);
+  // PLY through the tool's own output: -o out.ply is readable as input
+  ASSERT_EQ(run("extract " + off + " -o " + p("out.ply")).code, 0);
+  ASSERT_EQ(run("extract " + p("out.ply") + " --labels " + p("ply.txt")).code, 0);
+  EXPECT_EQ(slurp(p("off.txt")), slurp(p("ply.txt")));
+}

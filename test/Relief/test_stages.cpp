@@ -1,0 +1,281 @@
+// Copyright (c) 2026 CGAL Relief contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Each stage on its own, on synthetic cases with known ground truth.
+
+#include <CGAL/Relief/compute_relief_heights.h>
+#include <CGAL/Relief/fill_base_surface.h>
+#include <CGAL/Relief/reconstruct_base_surface.h>
+#include <CGAL/Relief/segment_relief.h>
+#include <CGAL/Relief/smooth_normals.h>
+
+#include "synthetic/relief_metrics.h"
+#include "synthetic/synthetic_relief.h"
+
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <boost/property_map/function_property_map.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace RS = Relief_synthetic;
+namespace RP = CGAL::Relief::parameters;
+using Mesh = RS::Mesh;
+using V = Mesh::Vertex_index;
+
+namespace {
+
+RS::Ground_truth make_case(RS::Base b, RS::Shape s, bool lowered = false, bool irregular = true, int resolution = 60)
+{
+  RS::Case c;
+  c.base = b;
+  c.shape = s;
+  c.lowered = lowered;
+  c.irregular = irregular;
+  c.resolution = resolution;
+  return RS::generate(c);
+}
+
+std::vector<bool> grown_truth_region(const RS::Ground_truth& g, int rings)
+{
+  std::vector<bool> in(g.mesh.number_of_vertices());
+  for(V v : g.mesh.vertices())
+    in[v] = g.height[v] != 0.;
+  for(int r = 0; r < rings; ++r)
+  {
+    std::vector<bool> next = in;
+    for(V v : g.mesh.vertices())
+      if(in[v])
+        for(V w : vertices_around_target(g.mesh.halfedge(v), g.mesh))
+          next[w] = true;
+    in.swap(next);
+  }
+  return in;
+}
+
+double angle_to_true_normal(const RS::Ground_truth& g, V v, const RS::Vector& n)
+{
+  // the true base normal at v, from the true base mesh
+  RS::Vector t = CGAL::Polygon_mesh_processing::compute_vertex_normal(v, g.base);
+  return std::acos(std::min(1., std::max(-1., CGAL::scalar_product(t, n))));
+}
+
+} // namespace
+
+TEST(SmoothNormals, FollowTheBaseUnderTheRelief)
+{
+  for(RS::Base b : {RS::Base::plane, RS::Base::sphere, RS::Base::cylinder})
+  {
+    RS::Ground_truth g = make_case(b, RS::Shape::disc);
+    auto normals = g.mesh.add_property_map<V, RS::Vector>("v:n").first;
+    auto reliable = g.mesh.add_property_map<V, bool>("v:reliable", false).first;
+    const auto r = CGAL::Relief::smooth_normals(g.mesh, normals, RP::reliable_vertex_map(reliable));
+    ASSERT_TRUE(r.success) << r.message;
+    EXPECT_GT(r.number_of_reliable_vertices, g.mesh.number_of_vertices() / 3);
+    EXPECT_LT(r.number_of_reliable_vertices, g.mesh.number_of_vertices());
+    // on the relief's plateau and on the background far from it, the smoothed
+    // normal is the base normal; on the slopes it is much closer to it than the
+    // input normal, which is tilted by the slope
+    double slope_in = 0., slope_out = 0.;
+    std::size_t slopes = 0;
+    for(V v : g.mesh.vertices())
+    {
+      const double length = std::sqrt(normals[v].squared_length());
+      EXPECT_NEAR(length, 1., 1e-9);
+      if(g.label[v] == -1)
+      {
+        slope_in += angle_to_true_normal(g, v, CGAL::Polygon_mesh_processing::compute_vertex_normal(v, g.mesh));
+        slope_out += angle_to_true_normal(g, v, normals[v]);
+        ++slopes;
+      }
+      else if(g.height[v] == 0. && reliable[v])
+        EXPECT_LT(angle_to_true_normal(g, v, normals[v]), 0.1) << RS::name(b);
+    }
+    ASSERT_GT(slopes, 0u);
+    EXPECT_LT(slope_out, 0.5 * slope_in) << RS::name(b);
+  }
+}
+
+TEST(SmoothNormals, ReliableSetExcludesTheRelief)
+{
+  RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::ring);
+  auto normals = g.mesh.add_property_map<V, RS::Vector>("v:n").first;
+  auto reliable = g.mesh.add_property_map<V, bool>("v:reliable", false).first;
+  ASSERT_TRUE(CGAL::Relief::smooth_normals(g.mesh, normals, RP::reliable_vertex_map(reliable)));
+  std::size_t slope_reliable = 0, slope = 0;
+  for(V v : g.mesh.vertices())
+    if(g.label[v] == -1)
+    {
+      ++slope;
+      slope_reliable += reliable[v];
+    }
+  EXPECT_LT(double(slope_reliable), 0.05 * double(slope));
+}
+
+TEST(ReconstructBaseSurface, PlaneBaseComesOutFlatUnderAPlateau)
+{
+  RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::disc);
+  auto normals = g.mesh.add_property_map<V, RS::Vector>("v:n").first;
+  auto base = g.mesh.add_property_map<V, RS::Point>("v:b").first;
+  ASSERT_TRUE(CGAL::Relief::smooth_normals(g.mesh, normals));
+  const auto r = CGAL::Relief::reconstruct_base_surface(g.mesh, normals, base);
+  ASSERT_TRUE(r.success) << r.message;
+  double worst = 0.;
+  for(V v : g.mesh.vertices())
+  {
+    if(is_border(v, g.mesh))
+      EXPECT_EQ(base[v], g.mesh.point(v)); // the boundary is the constraint
+    if(g.label[v] == 1)
+      worst = std::max(worst, std::abs(base[v].z()));
+  }
+  // the plateau's normals are reliable, so the base under it is the plane
+  EXPECT_LT(worst, 0.2 * g.relief_height);
+}
+
+TEST(ReconstructBaseSurface, ReportsAMissingAnchor)
+{
+  Mesh sphere;
+  CGAL::make_icosahedron(sphere, RS::Point(0, 0, 0), 1.);
+  auto normals = sphere.add_property_map<V, RS::Vector>("v:n", RS::Vector(0, 0, 1)).first;
+  auto base = sphere.add_property_map<V, RS::Point>("v:b").first;
+  const auto r = CGAL::Relief::reconstruct_base_surface(sphere, normals, base);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("anchor"), std::string::npos) << r.message;
+  // a user-given constraint set makes it solvable
+  auto fixed = boost::make_function_property_map<V>([](V v) { return std::size_t(v) == 0; });
+  EXPECT_TRUE(CGAL::Relief::reconstruct_base_surface(sphere, normals, base, RP::fixed_vertex_map(fixed)));
+}
+
+TEST(FillBaseSurface, RestoresTheTrueBaseUnderAKnownRelief)
+{
+  for(RS::Base b : RS::all_bases())
+    for(RS::Shape s : {RS::Shape::disc, RS::Shape::domes})
+    {
+      RS::Ground_truth g = make_case(b, s, false, true, 80);
+      const std::vector<bool> in = grown_truth_region(g, 2);
+      auto region = boost::make_function_property_map<V>([&](V v) { return bool(in[v]); });
+      std::vector<RS::Point> base(g.mesh.points().begin(), g.mesh.points().end());
+      const auto r = CGAL::Relief::fill_base_surface(g.mesh, region, CGAL::make_property_map(base));
+      ASSERT_TRUE(r.success) << r.message;
+      const double err = RS::base_rms_error(g.base, base, g.label) / g.relief_height;
+      EXPECT_LT(err, 0.03) << RS::name(b) << "/" << RS::name(s);
+      for(V v : g.mesh.vertices())
+        if(!in[v])
+          EXPECT_EQ(base[v], g.mesh.point(v));
+    }
+}
+
+TEST(FillBaseSurface, RefusesARegionWithoutAnchor)
+{
+  Mesh sphere;
+  CGAL::make_icosahedron(sphere, RS::Point(0, 0, 0), 1.);
+  auto all = boost::make_function_property_map<V>([](V) { return true; });
+  std::vector<RS::Point> base(sphere.points().begin(), sphere.points().end());
+  const auto r = CGAL::Relief::fill_base_surface(sphere, all, CGAL::make_property_map(base));
+  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.message.empty());
+}
+
+TEST(ComputeReliefHeights, MatchTheTrueHeightsOverTheTrueBase)
+{
+  for(RS::Base b : RS::all_bases())
+    for(bool lowered : {false, true})
+    {
+      RS::Ground_truth g = make_case(b, RS::Shape::strokes, lowered);
+      std::vector<double> h(g.mesh.number_of_vertices());
+      const auto r = CGAL::Relief::compute_relief_heights(g.mesh, g.base.points(), CGAL::make_property_map(h));
+      ASSERT_TRUE(r.success) << r.message;
+      for(V v : g.mesh.vertices())
+        EXPECT_NEAR(h[v], g.height[v], 0.01 * g.relief_height) << RS::name(b) << " vertex " << v;
+    }
+}
+
+TEST(ComputeReliefHeights, ReportsANonFiniteBase)
+{
+  RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::disc, false, false, 20);
+  std::vector<RS::Point> base(g.base.points().begin(), g.base.points().end());
+  base[5] = RS::Point(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  std::vector<double> h(g.mesh.number_of_vertices(), -7.);
+  const auto r = CGAL::Relief::compute_relief_heights(g.mesh, CGAL::make_property_map(base), CGAL::make_property_map(h));
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(h[0], -7.); // outputs untouched on failure
+}
+
+TEST(SegmentRelief, ThresholdSeparatesTrueHeights)
+{
+  for(RS::Shape s : RS::all_shapes())
+    for(bool lowered : {false, true})
+    {
+      RS::Ground_truth g = make_case(RS::Base::plane, s, lowered);
+      auto is_relief = g.mesh.add_property_map<V, bool>("v:r", false).first;
+      const auto r = CGAL::Relief::segment_relief(g.mesh, CGAL::make_property_map(g.height), is_relief);
+      ASSERT_TRUE(r.success);
+      EXPECT_EQ(r.orientation, lowered ? CGAL::Relief::Relief_orientation::lowered : CGAL::Relief::Relief_orientation::raised);
+      EXPECT_FALSE(r.threshold_from_user);
+      EXPECT_GT(r.mixture.relief_mean, r.mixture.background_mean);
+      std::vector<bool> labels(g.mesh.number_of_vertices());
+      for(V v : g.mesh.vertices())
+        labels[v] = is_relief[v];
+      EXPECT_GE(RS::label_iou(labels, g.label), 0.99) << RS::name(s);
+      EXPECT_LT(std::abs(r.threshold), 0.3 * g.relief_height);
+    }
+}
+
+TEST(SegmentRelief, UserThresholdAndOrientation)
+{
+  RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::domes);
+  auto is_relief = g.mesh.add_property_map<V, bool>("v:r", false).first;
+  const auto heights = CGAL::make_property_map(g.height);
+  const double t = 0.5 * g.relief_height;
+  const auto r = CGAL::Relief::segment_relief(g.mesh, heights, is_relief, RP::height_threshold(t));
+  EXPECT_TRUE(r.threshold_from_user);
+  EXPECT_DOUBLE_EQ(r.threshold, t);
+  std::size_t expected = 0;
+  for(V v : g.mesh.vertices())
+  {
+    expected += g.height[v] > t;
+    EXPECT_EQ(bool(is_relief[v]), g.height[v] > t);
+  }
+  EXPECT_EQ(r.number_of_relief_vertices, expected);
+  // forcing the wrong side finds nothing above a raised relief's background
+  const auto wrong = CGAL::Relief::segment_relief(
+    g.mesh, heights, is_relief, RP::relief_orientation(CGAL::Relief::Relief_orientation::lowered, RP::height_threshold(t)));
+  EXPECT_EQ(wrong.number_of_relief_vertices, 0u);
+  EXPECT_EQ(wrong.orientation, CGAL::Relief::Relief_orientation::lowered);
+}
+
+TEST(SegmentRelief, FlatHeightsGiveNoRelief)
+{
+  RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::disc, false, false, 20);
+  std::vector<double> zero(g.mesh.number_of_vertices(), 0.);
+  auto is_relief = g.mesh.add_property_map<V, bool>("v:r", true).first;
+  const auto r = CGAL::Relief::segment_relief(g.mesh, CGAL::make_property_map(zero), is_relief);
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.number_of_relief_vertices, 0u);
+  EXPECT_FALSE(std::isfinite(r.threshold));
+  for(V v : g.mesh.vertices())
+    EXPECT_FALSE(is_relief[v]);
+}
+
+TEST(SegmentRelief, RejectsNonFiniteHeights)
+{
+  RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::disc, false, false, 20);
+  std::vector<double> h = g.height;
+  h[3] = std::numeric_limits<double>::infinity();
+  auto is_relief = g.mesh.add_property_map<V, bool>("v:r", false).first;
+  EXPECT_FALSE(CGAL::Relief::segment_relief(g.mesh, CGAL::make_property_map(h), is_relief).success);
+}
+
+TEST(Stages, RejectNonTriangleFaces)
+{
+  Mesh quad;
+  CGAL::make_grid(4, 4, quad); // quadrilaterals
+  auto normals = quad.add_property_map<V, RS::Vector>("v:n").first;
+  const auto r = CGAL::Relief::smooth_normals(quad, normals);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("triangle"), std::string::npos);
+}
