@@ -12,9 +12,6 @@
 
 #include <chrono>
 #include <functional>
-#ifdef CGAL_RELIEF_DEBUG
-#include <cstdio>
-#endif
 
 namespace CGAL {
 namespace Relief {
@@ -75,10 +72,6 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
   say("segmenting");
   out.segmentation = segment_core(out.heights, active, opt.orientation, opt.height_threshold);
   out.times.segment = clock.lap();
-#ifdef CGAL_RELIEF_DEBUG
-  std::fprintf(stderr, "initial: reliable %zu/%zu relief %zu t %g orient %d\n", ns.number_of_reliable, n,
-               out.segmentation.number_of_relief, out.segmentation.threshold, out.segmentation.orientation);
-#endif
 
   // Refinement: the base under a known relief is the fill of the surrounding
   // background, so refill it under the detected relief, re-measure, and grow the
@@ -155,12 +148,6 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
           break;
         }
     }
-#ifdef CGAL_RELIEF_DEBUG
-    std::fprintf(stderr, "band %g round %d final %d region %zu relief %zu t %g mu0 %g s0 %g mu1 %g s1 %g w1 %g rim %zu orient %d\n", band_sigma, round, int(final_round),
-                 std::size_t(std::count(region.begin(), region.end(), 1)), seg.number_of_relief, seg.threshold, f.mean[0],
-                 f.sigma[0], f.mean[1], f.sigma[1], f.weight[1],
-                 std::size_t(std::count(rim_seeds.begin(), rim_seeds.end(), 1)), seg.orientation);
-#endif
     std::vector<char> grown = dilate(m, seg.relief, rings);
     std::vector<char> grown_rim = dilate(m, rim_seeds, 2 * rings);
     bool changed = false;
