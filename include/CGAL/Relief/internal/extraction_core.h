@@ -128,6 +128,43 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
   return out;
 }
 
+/// Least-squares integration of a guidance field given per face edge: the
+/// positions minimise sum over faces f and their edges (a, b) of
+/// ||x_b - x_a - guide(f, p_b - p_a)||^2, the pinned vertices keeping `X`'s
+/// positions (a Poisson system on the graph Laplacian). `X` holds the input
+/// positions on entry and the result on success.
+template <typename Guide, typename Solver>
+Solve_status integrate_edge_vectors(const Mesh_arrays& m, const Guide& guide, const std::vector<char>& pinned,
+                                    std::vector<Vec3>& X, Solver& solver)
+{
+  const std::size_t n = m.number_of_vertices();
+  std::vector<Eigen::Triplet<double> > t;
+  t.reserve(12 * m.faces.size());
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+  {
+    const auto& tri = m.faces[f];
+    for(int k = 0; k < 3; ++k)
+    {
+      const std::size_t a = tri[std::size_t(k)], b = tri[std::size_t((k + 1) % 3)];
+      const Vec3 g = guide(f, Vec3(X[b] - X[a]));
+      t.emplace_back(int(a), int(a), 1.);
+      t.emplace_back(int(b), int(b), 1.);
+      t.emplace_back(int(a), int(b), -1.);
+      t.emplace_back(int(b), int(a), -1.);
+      B.row(Eigen::Index(a)) -= g.transpose();
+      B.row(Eigen::Index(b)) += g.transpose();
+    }
+  }
+  Sparse A(static_cast<int>(n), static_cast<int>(n));
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::MatrixXd Y = to_matrix(X);
+  Solve_status status = solve_pinned(A, B, pinned, Y, solver);
+  if(status.success)
+    X = to_points(Y);
+  return status;
+}
+
 /// Section 3.2: rotate every triangle onto the smoothed normal field and stitch
 /// the triangles back together by least squares (a Poisson system on the edge
 /// vectors), the pinned vertices keeping their input positions.
@@ -147,36 +184,18 @@ Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>
     status.reason = "no fixed vertex anchors the base surface (a closed mesh needs a region of interest)";
     return status;
   }
-  std::vector<Eigen::Triplet<double> > t;
-  t.reserve(12 * m.faces.size());
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
+  std::vector<Eigen::Matrix3d> rotation(m.faces.size(), Eigen::Matrix3d::Identity());
   for(std::size_t f = 0; f < m.faces.size(); ++f)
   {
     const auto& tri = m.faces[f];
-    Vec3 from = face_normal(m, m.points, f);
-    Vec3 to = smoothed[tri[0]] + smoothed[tri[1]] + smoothed[tri[2]];
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    const Vec3 from = face_normal(m, m.points, f);
+    const Vec3 to = smoothed[tri[0]] + smoothed[tri[1]] + smoothed[tri[2]];
     if(from.norm() > 0. && to.norm() > 0.)
-      R = Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix();
-    for(int k = 0; k < 3; ++k)
-    {
-      const std::size_t a = tri[std::size_t(k)], b = tri[std::size_t((k + 1) % 3)];
-      const Vec3 g = R * (m.points[b] - m.points[a]);
-      t.emplace_back(int(a), int(a), 1.);
-      t.emplace_back(int(b), int(b), 1.);
-      t.emplace_back(int(a), int(b), -1.);
-      t.emplace_back(int(b), int(a), -1.);
-      B.row(Eigen::Index(a)) -= g.transpose();
-      B.row(Eigen::Index(b)) += g.transpose();
-    }
+      rotation[f] = Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix();
   }
-  Sparse A(static_cast<int>(n), static_cast<int>(n));
-  A.setFromTriplets(t.begin(), t.end());
-  Eigen::MatrixXd X = to_matrix(m.points);
-  status = solve_pinned(A, B, pinned, X, solver);
-  if(status.success)
-    base = to_points(X);
-  return status;
+  base = m.points;
+  return integrate_edge_vectors(m, [&](std::size_t f, const Vec3& e) { return Vec3(rotation[f] * e); }, pinned,
+                                base, solver);
 }
 
 /// Replaces the base inside `region` by a surface that continues the base
@@ -225,35 +244,17 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, N, solver);
   if(!status.success)
     return status;
-  std::vector<Eigen::Triplet<double> > t;
-  t.reserve(12 * m.faces.size());
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
-  for(const auto& tri : m.faces)
+  std::vector<Vec3> face_normals(m.faces.size());
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
   {
+    const auto& tri = m.faces[f];
     Vec3 nf = (N.row(Eigen::Index(tri[0])) + N.row(Eigen::Index(tri[1])) + N.row(Eigen::Index(tri[2]))).transpose();
     const double len = nf.norm();
-    if(len > 0.)
-      nf /= len;
-    for(int k = 0; k < 3; ++k)
-    {
-      const std::size_t a = tri[std::size_t(k)], b = tri[std::size_t((k + 1) % 3)];
-      Vec3 g = base[b] - base[a];
-      g -= g.dot(nf) * nf;
-      t.emplace_back(int(a), int(a), 1.);
-      t.emplace_back(int(b), int(b), 1.);
-      t.emplace_back(int(a), int(b), -1.);
-      t.emplace_back(int(b), int(a), -1.);
-      B.row(Eigen::Index(a)) -= g.transpose();
-      B.row(Eigen::Index(b)) += g.transpose();
-    }
+    face_normals[f] = len > 0. ? Vec3(nf / len) : nf;
   }
-  Sparse P(static_cast<int>(n), static_cast<int>(n));
-  P.setFromTriplets(t.begin(), t.end());
-  Eigen::MatrixXd X = to_matrix(base);
-  status = solve_pinned(P, B, pinned, X, solver);
-  if(status.success)
-    base = to_points(X);
-  return status;
+  return integrate_edge_vectors(
+    m, [&](std::size_t f, const Vec3& e) { return Vec3(e - e.dot(face_normals[f]) * face_normals[f]); }, pinned, base,
+    solver);
 }
 
 /// Signed distance of every vertex to the base surface: the closest point on
