@@ -211,6 +211,9 @@ TEST_F(Tool, BadInputsExitWithCode2AndNoOutput)
     write("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"),
     write("nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"),
     write("wrong.xyz", "0 0 0\n"),
+    write("coincident.off", "OFF\n4 2 0\n1 1 1\n1 1 1\n1 1 1\n1 1 1\n3 0 1 2\n3 0 2 3\n"),
+    write("zero_area.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n3 0 1 2\n3 1 3 2\n"),
+    write("huge.off", "OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n"),
   };
   for(const std::string& in : bad)
   {

@@ -279,3 +279,23 @@ TEST(Stages, RejectNonTriangleFaces)
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.message.find("triangle"), std::string::npos);
 }
+
+TEST(Stages, RejectDegenerateGeometry)
+{
+  Mesh m;
+  const V a = m.add_vertex(RS::Point(1, 1, 1)), b = m.add_vertex(RS::Point(1, 1, 1)), c = m.add_vertex(RS::Point(1, 1, 1));
+  m.add_face(a, b, c);
+  auto normals = m.add_property_map<V, RS::Vector>("v:n").first;
+  auto r = CGAL::Relief::smooth_normals(m, normals);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("coincide"), std::string::npos) << r.message;
+
+  Mesh flat; // collinear: edges but no area
+  const V p = flat.add_vertex(RS::Point(0, 0, 0)), q = flat.add_vertex(RS::Point(1, 0, 0)),
+          s = flat.add_vertex(RS::Point(2, 0, 0));
+  flat.add_face(p, q, s);
+  auto flat_normals = flat.add_property_map<V, RS::Vector>("v:n").first;
+  r = CGAL::Relief::smooth_normals(flat, flat_normals);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("zero area"), std::string::npos) << r.message;
+}

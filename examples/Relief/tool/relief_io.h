@@ -12,12 +12,14 @@
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -53,6 +55,42 @@ inline std::string lower_extension(const std::string& path)
   return ext;
 }
 
+/// CGAL's OFF reader reserves what the header declares before it reads the
+/// data; a header claiming more elements than the file can hold is refused
+/// first, so that a corrupt file cannot exhaust memory.
+inline std::string check_off_header(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if(ec)
+    return std::string();
+  std::string word;
+  std::vector<std::string> tokens;
+  while(tokens.size() < 4 && in >> word)
+  {
+    if(word[0] == '#')
+    {
+      std::string rest;
+      std::getline(in, rest);
+      continue;
+    }
+    tokens.push_back(word);
+  }
+  const std::string& magic = tokens.empty() ? word : tokens[0];
+  const bool plain_off = magic.size() >= 3 && magic.compare(magic.size() - 3, 3, "OFF") == 0;
+  if(tokens.size() < 3 || !plain_off)
+    return std::string(); // not a plain ASCII header (e.g. OFF BINARY): CGAL's reader decides
+  char* end = nullptr;
+  const double nv = std::strtod(tokens[1].c_str(), &end);
+  const double nf = std::strtod(tokens[2].c_str(), &end);
+  // a vertex takes at least 6 bytes ("0 0 0\n"), a triangle at least 8 ("3 0 1 2\n")
+  if(nv < 0. || nf < 0. || 6. * nv + 8. * nf > double(size))
+    return "'" + path + "': the header declares " + tokens[1] + " vertices and " + tokens[2] +
+           " faces, more than the file's " + std::to_string(size) + " bytes can hold";
+  return std::string();
+}
+
 /// Reads OFF, OBJ, PLY or STL. Returns an empty string on success, or a one-line reason.
 inline std::string read_input_mesh(const std::string& path, Input_mesh& in)
 {
@@ -71,6 +109,12 @@ inline std::string read_input_mesh(const std::string& path, Input_mesh& in)
     return "'" + path + "' is empty";
   probe.close();
 
+  if(ext == ".off")
+  {
+    const std::string header_problem = check_off_header(path);
+    if(!header_problem.empty())
+      return header_problem;
+  }
   std::vector<Point> points;
   std::vector<std::vector<std::size_t> > polygons;
   bool read_ok = false;
@@ -133,6 +177,15 @@ inline std::string read_input_mesh(const std::string& path, Input_mesh& in)
       return "'" + path + "': a polygonal face could not be triangulated";
     in.triangulated = true;
   }
+  bool any_proper_face = false;
+  for(auto f : in.mesh.faces())
+    if(!PMP::is_degenerate_triangle_face(f, in.mesh))
+    {
+      any_proper_face = true;
+      break;
+    }
+  if(!any_proper_face)
+    return "'" + path + "': every face is degenerate (zero area): there is no surface";
   if(in.mesh.number_of_vertices() != in.number_of_input_vertices)
     return "'" + path + "': internal error, the vertex count changed while reading";
   return std::string();

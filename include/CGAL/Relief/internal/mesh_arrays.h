@@ -139,6 +139,17 @@ Mesh_arrays make_mesh_arrays(const Graph& g, VertexPointMap vpm, const Vertex_nu
       m.on_border[number(target(h, g))] = 1;
     }
   build_rings(m);
+  if(!m.faces.empty() && !(m.mean_edge_length > 0.))
+    throw std::invalid_argument("all vertices of the faces coincide");
+  bool has_area = false;
+  for(const auto& t : m.faces)
+    if((m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).squaredNorm() > 0.)
+    {
+      has_area = true;
+      break;
+    }
+  if(!m.faces.empty() && !has_area)
+    throw std::invalid_argument("every face has zero area");
   return m;
 }
 
