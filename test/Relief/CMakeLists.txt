@@ -13,3 +13,7 @@ endforeach()
 add_dependencies(test_relief_tool relief relief_generate)
 target_compile_definitions(test_relief_tool PRIVATE
   RELIEF_TOOL="$<TARGET_FILE:relief>" RELIEF_GENERATE="$<TARGET_FILE:relief_generate>")
+
+# Seed corpus of the fuzzer (the harness itself needs clang: see RELIEF_BUILD_FUZZER)
+add_executable(make_fuzz_corpus fuzz/make_fuzz_corpus.cpp)
+target_link_libraries(make_fuzz_corpus PRIVATE Relief_synthetic)

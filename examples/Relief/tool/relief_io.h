@@ -56,38 +56,75 @@ inline std::string lower_extension(const std::string& path)
 }
 
 /// CGAL's OFF reader reserves what the header declares before it reads the
-/// data; a header claiming more elements than the file can hold is refused
-/// first, so that a corrupt file cannot exhaust memory.
-inline std::string check_off_header(const std::string& path)
+/// data, and converts a face's vertex count to an unsigned integer unchecked.
+/// An ASCII OFF file is therefore checked line by line first: counts that fit
+/// the file, vertex lines with three coordinates, faces of at least three valid
+/// vertex indices. An empty string means CGAL's reader may take it.
+inline std::string check_off_file(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
-  if(ec)
+  std::ifstream in(path, std::ios::binary);
+  if(ec || !in)
     return std::string();
-  std::string word;
-  std::vector<std::string> tokens;
-  while(tokens.size() < 4 && in >> word)
-  {
-    if(word[0] == '#')
+  std::vector<std::string> header;
+  std::string line;
+  auto next_line = [&](std::vector<std::string>& tokens) -> bool {
+    tokens.clear();
+    while(tokens.empty() && std::getline(in, line))
     {
-      std::string rest;
-      std::getline(in, rest);
-      continue;
+      const std::size_t hash = line.find('#');
+      if(hash != std::string::npos)
+        line.resize(hash);
+      std::istringstream words(line);
+      for(std::string w; words >> w;)
+        tokens.push_back(w);
     }
-    tokens.push_back(word);
-  }
-  const std::string& magic = tokens.empty() ? word : tokens[0];
-  const bool plain_off = magic.size() >= 3 && magic.compare(magic.size() - 3, 3, "OFF") == 0;
-  if(tokens.size() < 3 || !plain_off)
-    return std::string(); // not a plain ASCII header (e.g. OFF BINARY): CGAL's reader decides
-  char* end = nullptr;
-  const double nv = std::strtod(tokens[1].c_str(), &end);
-  const double nf = std::strtod(tokens[2].c_str(), &end);
+    return !tokens.empty();
+  };
+  if(!next_line(header))
+    return std::string();
+  const std::string magic = header[0];
+  if(magic != "OFF")
+    return std::string(); // variants (COFF, NOFF, OFF BINARY...) are left to CGAL's reader
+  std::vector<std::string> counts(header.begin() + 1, header.end());
+  if(counts.empty() && !next_line(counts))
+    return "'" + path + "': the OFF header has no vertex and face counts";
+  auto as_count = [](const std::string& w, long long& v) {
+    char* end = nullptr;
+    v = std::strtoll(w.c_str(), &end, 10);
+    return end != w.c_str() && *end == '\0' && v >= 0;
+  };
+  long long nv = 0, nf = 0;
+  if(counts.size() < 2 || !as_count(counts[0], nv) || !as_count(counts[1], nf))
+    return "'" + path + "': the OFF header's vertex and face counts are not non-negative integers";
   // a vertex takes at least 6 bytes ("0 0 0\n"), a triangle at least 8 ("3 0 1 2\n")
-  if(nv < 0. || nf < 0. || 6. * nv + 8. * nf > double(size))
-    return "'" + path + "': the header declares " + tokens[1] + " vertices and " + tokens[2] +
+  if(6. * double(nv) + 8. * double(nf) > double(size))
+    return "'" + path + "': the header declares " + counts[0] + " vertices and " + counts[1] +
            " faces, more than the file's " + std::to_string(size) + " bytes can hold";
+  std::vector<std::string> tokens;
+  for(long long i = 0; i < nv; ++i)
+  {
+    if(!next_line(tokens))
+      return "'" + path + "': the file ends after " + std::to_string(i) + " of " + counts[0] + " vertices";
+    if(tokens.size() < 3)
+      return "'" + path + "': vertex " + std::to_string(i) + " has fewer than 3 coordinates";
+  }
+  for(long long f = 0; f < nf; ++f)
+  {
+    if(!next_line(tokens))
+      return "'" + path + "': the file ends after " + std::to_string(f) + " of " + counts[1] + " faces";
+    long long k = 0;
+    if(!as_count(tokens[0], k) || k < 3 || k > nv || std::size_t(k) + 1 > tokens.size())
+      return "'" + path + "': face " + std::to_string(f) + " does not list at least 3 vertex indices";
+    for(long long j = 1; j <= k; ++j)
+    {
+      long long v = 0;
+      if(!as_count(tokens[std::size_t(j)], v) || v >= nv)
+        return "'" + path + "': face " + std::to_string(f) + " refers to vertex " + tokens[std::size_t(j)] +
+               ", but there are " + counts[0] + " vertices";
+    }
+  }
   return std::string();
 }
 
@@ -111,7 +148,7 @@ inline std::string read_input_mesh(const std::string& path, Input_mesh& in)
 
   if(ext == ".off")
   {
-    const std::string header_problem = check_off_header(path);
+    const std::string header_problem = check_off_file(path);
     if(!header_problem.empty())
       return header_problem;
   }

@@ -108,7 +108,9 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
 
   using Matrix = typename Solver::Matrix;
   using Vector = typename Solver::Vector;
-  Matrix M(static_cast<std::size_t>(nf), static_cast<std::size_t>(nf));
+  // the square constructor: the rectangular one of CGAL 5.5 reads its
+  // symmetry flag before setting it
+  Matrix M(static_cast<std::size_t>(nf), false);
   Eigen::MatrixXd rhs(nf, B.cols());
   for(Eigen::Index i = 0; i < n; ++i)
     if(slot[std::size_t(i)] >= 0)
