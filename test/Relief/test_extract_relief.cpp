@@ -259,3 +259,60 @@ INSTANTIATE_TEST_SUITE_P(SharedData, Real_mesh, testing::Values("bumpy_plane.off
                          [](const testing::TestParamInfo<std::string>& i) {
                            return i.param.substr(0, i.param.find('.'));
                          });
+
+namespace {
+
+// Either a result with finite values everywhere, or a failure that says why.
+void expect_finite_or_refused(const Mesh& m, const std::string& what)
+{
+  const auto r = CGAL::Relief::extract_relief(m);
+  if(!r.success)
+  {
+    EXPECT_FALSE(r.message.empty()) << what;
+    return;
+  }
+  for(std::size_t i = 0; i < r.heights.size(); ++i)
+  {
+    ASSERT_TRUE(std::isfinite(r.heights[i])) << what << " vertex " << i;
+    ASSERT_TRUE(std::isfinite(r.base_points[i].x()) && std::isfinite(r.base_points[i].y()) &&
+                std::isfinite(r.base_points[i].z()))
+      << what << " vertex " << i;
+  }
+}
+
+} // namespace
+
+TEST(ExtractRelief, NumericalStress)
+{
+  const RS::Ground_truth g = make({RS::Base::sphere, RS::Shape::disc, false, true});
+  for(double s : {1e8, 1e-8})
+  {
+    Mesh m = g.mesh;
+    for(V v : m.vertices())
+      m.point(v) = CGAL::ORIGIN + s * (m.point(v) - CGAL::ORIGIN);
+    expect_finite_or_refused(m, "scale " + std::to_string(s));
+  }
+  {
+    Mesh m = g.mesh; // far from the origin: 1e8 offset, unit-size features
+    for(V v : m.vertices())
+      m.point(v) = m.point(v) + RS::Vector(1e8, -1e8, 1e8);
+    expect_finite_or_refused(m, "offset 1e8");
+  }
+  {
+    Mesh m = g.mesh; // thin triangles: one direction squeezed 1000 times
+    for(V v : m.vertices())
+      m.point(v) = RS::Point(m.point(v).x(), 1e-3 * m.point(v).y(), m.point(v).z());
+    expect_finite_or_refused(m, "thin triangles");
+  }
+  {
+    Mesh fan; // one vertex of valence 2,000
+    const int n = 2000;
+    const V centre = fan.add_vertex(RS::Point(0, 0, 0.05));
+    std::vector<V> rim;
+    for(int i = 0; i < n; ++i)
+      rim.push_back(fan.add_vertex(RS::Point(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0.)));
+    for(int i = 0; i < n; ++i)
+      fan.add_face(centre, rim[std::size_t(i)], rim[std::size_t((i + 1) % n)]);
+    expect_finite_or_refused(fan, "extreme valence");
+  }
+}
