@@ -213,6 +213,15 @@ TEST_F(Tool, BadInputsExitWithCode2AndNoOutput)
     write("wrong.xyz", "0 0 0\n"),
     write("coincident.off", "OFF\n4 2 0\n1 1 1\n1 1 1\n1 1 1\n1 1 1\n3 0 1 2\n3 0 2 3\n"),
     write("zero_area.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n3 0 1 2\n3 1 3 2\n"),
+    write("inf.off", "OFF\n3 1 0\n0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n"),
+    write("nonmanifold.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n"),
+    write("truncated.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n"),
+    write("truncated.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"),
+    write("truncated.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"),
+    write("huge.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+                      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"),
+    write("huge.stl", std::string(80, ' ') + std::string("\xff\xff\xff\x7f", 4)), // binary, 2^31 facets declared
     write("huge.off", "OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n"),
   };
   for(const std::string& in : bad)
