@@ -219,6 +219,9 @@ TEST_F(Tool, BadInputsExitWithCode2AndNoOutput)
     write("truncated.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"),
     write("truncated.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"),
+    write("int_coords.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty uint32 x\nproperty float y\n"
+                            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                            "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
     write("huge.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
                       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"),
     write("huge.stl", std::string(80, ' ') + std::string("\xff\xff\xff\x7f", 4)), // binary, 2^31 facets declared

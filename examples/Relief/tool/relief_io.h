@@ -128,6 +128,34 @@ inline std::string check_off_file(const std::string& path)
   return std::string();
 }
 
+/// CGAL's PLY reader assumes the vertex coordinates are `float` or `double`
+/// and dereferences a null pointer otherwise: the header is checked first.
+inline std::string check_ply_header(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line, element;
+  for(int count = 0; count < 10000 && std::getline(in, line); ++count)
+  {
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for(std::string t; words >> t;)
+      w.push_back(t);
+    if(w.empty())
+      continue;
+    if(w[0] == "end_header")
+      return std::string();
+    if(w[0] == "element" && w.size() >= 2)
+      element = w[1];
+    else if(w[0] == "property" && element == "vertex" && w.size() == 3 && (w[2] == "x" || w[2] == "y" || w[2] == "z"))
+    {
+      const std::string& type = w[1];
+      if(type != "float" && type != "double" && type != "float32" && type != "float64")
+        return "'" + path + "': vertex coordinate '" + w[2] + "' has type '" + type + "'; expected float or double";
+    }
+  }
+  return "'" + path + "': the PLY header has no end_header line";
+}
+
 /// Reads OFF, OBJ, PLY or STL. Returns an empty string on success, or a one-line reason.
 inline std::string read_input_mesh(const std::string& path, Input_mesh& in)
 {
@@ -149,6 +177,12 @@ inline std::string read_input_mesh(const std::string& path, Input_mesh& in)
   if(ext == ".off")
   {
     const std::string header_problem = check_off_file(path);
+    if(!header_problem.empty())
+      return header_problem;
+  }
+  if(ext == ".ply")
+  {
+    const std::string header_problem = check_ply_header(path);
     if(!header_problem.empty())
       return header_problem;
   }

@@ -260,8 +260,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
 /// Signed distance of every vertex to the base surface: the closest point on
 /// the base triangles (the limit of an MLS projection onto a piecewise-linear
 /// surface), signed by the interpolated base normal at that point.
-inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<Vec3>& base,
-                                        std::vector<Vec3>* base_normals_out = nullptr)
+inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<Vec3>& base)
 {
   using K = CGAL::Simple_cartesian<double>;
   using Triangle = K::Triangle_3;
@@ -274,8 +273,6 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
   if(m.faces.empty())
     return h;
   const std::vector<Vec3> nb = vertex_normals(m, base);
-  if(base_normals_out != nullptr)
-    *base_normals_out = nb;
   std::vector<Triangle> triangles;
   triangles.reserve(m.faces.size());
   auto P = [](const Vec3& v) { return K::Point_3(v.x(), v.y(), v.z()); };
@@ -403,9 +400,7 @@ struct Extraction_output
   std::vector<Vec3> normals;
   std::vector<char> reliable;
   std::vector<Vec3> base;
-  std::vector<Vec3> base_normals;
   std::vector<double> heights;
-  std::vector<char> filled_region;
   Segmentation_output segmentation;
   int refinement_rounds = 0;
   Stage_times times;

@@ -84,7 +84,7 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
       region[i] = 0;
   // Rounds fill positions while the region grows; once it is stable (or the
   // rounds are spent), one last round fills normals for the final base.
-  bool final_round = opt.refinement_iterations <= 1;
+  bool final_round = false;
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
     if(round + 1 >= opt.refinement_iterations)
@@ -96,8 +96,7 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
       out.status = s;
       break;
     }
-    std::vector<Vec3> base_normals;
-    std::vector<double> h = heights_core(m, base, &base_normals);
+    std::vector<double> h = heights_core(m, base);
     // Outside the region the base is the input itself and every height is zero:
     // those vertices say nothing about the background's spread. The outer rings
     // of the region were background when it was grown; the heights there that
@@ -119,10 +118,8 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
     const double band_sigma = band_count > 0 ? std::sqrt(2. * below_sum / double(band_count)) : 0.;
     Segmentation_output seg = segment_core(h, active, orientation, opt.height_threshold, band_sigma);
     out.base.swap(base);
-    out.base_normals.swap(base_normals);
     out.heights.swap(h);
     out.segmentation = seg;
-    out.filled_region = region;
     out.refinement_rounds = round + 1;
 
     // The region's rim must lie on background: where the base there is off the
@@ -163,8 +160,6 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
       final_round = true;
   }
   out.times.refine = clock.lap();
-  if(out.base_normals.empty())
-    out.base_normals = vertex_normals(m, out.base);
   return out;
 }
 
