@@ -16,6 +16,7 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -128,32 +129,75 @@ inline std::string check_off_file(const std::string& path)
   return std::string();
 }
 
-/// CGAL's PLY reader assumes the vertex coordinates are `float` or `double`
-/// and dereferences a null pointer otherwise: the header is checked first.
+/// CGAL's PLY reader trusts the header: a property before any element, or
+/// vertex coordinates that are not `float` or `double`, make it dereference
+/// invalid memory. The header is therefore checked against the PLY grammar first.
 inline std::string check_ply_header(const std::string& path)
 {
+  static const char* scalar_types[] = {"char",   "uchar",  "short",   "ushort",  "int",    "uint",
+                                       "float",  "double", "int8",    "uint8",   "int16",  "uint16",
+                                       "int32",  "uint32", "float32", "float64"};
+  auto is_scalar = [](const std::string& t) {
+    for(const char* s : scalar_types)
+      if(t == s)
+        return true;
+    return false;
+  };
+  auto is_count = [](const std::string& t) {
+    return !t.empty() && t.size() < 19 && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  const std::string bad = "'" + path + "': malformed PLY header: ";
   std::ifstream in(path, std::ios::binary);
-  std::string line, element;
-  for(int count = 0; count < 10000 && std::getline(in, line); ++count)
+  std::string line;
+  if(!std::getline(in, line) || line.substr(0, 3) != "ply")
+    return bad + "the first line is not 'ply'";
+  bool has_format = false, in_element = false;
+  std::string element;
+  for(int count = 0; count < 100000 && std::getline(in, line); ++count)
   {
     std::istringstream words(line);
     std::vector<std::string> w;
     for(std::string t; words >> t;)
       w.push_back(t);
-    if(w.empty())
+    if(w.empty() || w[0] == "comment" || w[0] == "obj_info")
       continue;
     if(w[0] == "end_header")
-      return std::string();
-    if(w[0] == "element" && w.size() >= 2)
-      element = w[1];
-    else if(w[0] == "property" && element == "vertex" && w.size() == 3 && (w[2] == "x" || w[2] == "y" || w[2] == "z"))
+      return has_format ? std::string() : bad + "no format line";
+    if(w[0] == "format")
     {
-      const std::string& type = w[1];
-      if(type != "float" && type != "double" && type != "float32" && type != "float64")
-        return "'" + path + "': vertex coordinate '" + w[2] + "' has type '" + type + "'; expected float or double";
+      if(w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
+        return bad + "unknown format line '" + line + "'";
+      has_format = true;
     }
+    else if(w[0] == "element")
+    {
+      if(w.size() != 3 || !is_count(w[2]))
+        return bad + "element line '" + line + "' needs a name and a count";
+      element = w[1];
+      in_element = true;
+    }
+    else if(w[0] == "property")
+    {
+      if(!in_element)
+        return bad + "a property comes before any element";
+      if(w.size() == 5 && w[1] == "list")
+      {
+        if(!is_scalar(w[2]) || !is_scalar(w[3]))
+          return bad + "unknown list types in '" + line + "'";
+      }
+      else if(w.size() == 3 && is_scalar(w[1]))
+      {
+        if(element == "vertex" && (w[2] == "x" || w[2] == "y" || w[2] == "z") && w[1] != "float" &&
+           w[1] != "double" && w[1] != "float32" && w[1] != "float64")
+          return "'" + path + "': vertex coordinate '" + w[2] + "' has type '" + w[1] + "'; expected float or double";
+      }
+      else
+        return bad + "property line '" + line + "'";
+    }
+    else
+      return bad + "unexpected line '" + line.substr(0, 40) + "'";
   }
-  return "'" + path + "': the PLY header has no end_header line";
+  return bad + "no end_header line";
 }
 
 /// Reads OFF, OBJ, PLY or STL. Returns an empty string on success, or a one-line reason.
