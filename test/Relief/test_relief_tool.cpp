@@ -292,3 +292,27 @@ TEST_F(Tool, ReadsEveryFormat)
   ASSERT_EQ(run("extract " + p("out.ply") + " --labels " + p("ply.txt")).code, 0);
   EXPECT_EQ(slurp(p("off.txt")), slurp(p("ply.txt")));
 }
+
+TEST_F(Tool, FailureKeepsAnExistingOutputFile)
+{
+  std::ofstream(p("labels.txt")) << "old\n";
+  std::ofstream(p("bad.off")) << "OFF\n3 1 0\n0 0 0\n";
+  EXPECT_EQ(run("extract " + p("bad.off") + " --labels " + p("labels.txt")).code, 2);
+  EXPECT_EQ(slurp(p("labels.txt")), "old\n");
+  // a success replaces it whole, and leaves no temporary file behind
+  const std::string in = generate("--shape disc", "good.off");
+  ASSERT_EQ(run("extract " + in + " --labels " + p("labels.txt")).code, 0);
+  EXPECT_EQ(lines(p("labels.txt")).size(), 2500u);
+  for(const auto& entry : fs::directory_iterator(dir))
+    EXPECT_NE(entry.path().filename().string().rfind(".labels.txt.", 0), 0u) << entry.path();
+}
+
+TEST_F(Tool, SingleTriangleHasNoRelief)
+{
+  // every vertex is on the boundary, which anchors the base: a valid input with no relief
+  std::ofstream(p("one.off")) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const Outcome r = run("extract " + p("one.off") + " --labels " + p("l.txt") + " --report " + p("r.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(lines(p("l.txt")), std::vector<std::string>({"0", "0", "0"}));
+  EXPECT_NE(slurp(p("r.json")).find("\"relief_found\": false"), std::string::npos);
+}
