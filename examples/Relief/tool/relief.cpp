@@ -14,6 +14,7 @@
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -115,6 +116,9 @@ void relief_colour(double t, int& r, int& g, int& b)
 int run_extract(int argc, char** argv)
 {
   Extract_options o;
+  const std::map<std::string, std::string*> file_options = {{"-o", &o.out_ply},          {"--base", &o.base},
+                                                            {"--heights", &o.heights},   {"--labels", &o.labels},
+                                                            {"--relief-mesh", &o.relief_mesh}, {"--report", &o.report}};
   for(int i = 0; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -129,35 +133,10 @@ int run_extract(int argc, char** argv)
       std::cout << extract_help;
       return EXIT_OK;
     }
-    else if(a == "-o")
+    else if(file_options.count(a) != 0)
     {
-      if(!value(o.out_ply))
-        return fail(EXIT_USAGE, "-o needs a file name");
-    }
-    else if(a == "--base")
-    {
-      if(!value(o.base))
-        return fail(EXIT_USAGE, "--base needs a file name");
-    }
-    else if(a == "--heights")
-    {
-      if(!value(o.heights))
-        return fail(EXIT_USAGE, "--heights needs a file name");
-    }
-    else if(a == "--labels")
-    {
-      if(!value(o.labels))
-        return fail(EXIT_USAGE, "--labels needs a file name");
-    }
-    else if(a == "--relief-mesh")
-    {
-      if(!value(o.relief_mesh))
-        return fail(EXIT_USAGE, "--relief-mesh needs a file name");
-    }
-    else if(a == "--report")
-    {
-      if(!value(o.report))
-        return fail(EXIT_USAGE, "--report needs a file name");
+      if(!value(*file_options.at(a)))
+        return fail(EXIT_USAGE, a + " needs a file name");
     }
     else if(a == "--threshold")
     {
