@@ -216,7 +216,7 @@ Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>
 /// grows its region with this variant and makes the final base with the other.
 template <typename Solver>
 Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& region, std::vector<Vec3>& base,
-                            Solver& solver, bool fill_positions = false)
+                            Solver& solver, bool fill_positions = false, const Sparse* bilaplacian = nullptr)
 {
   const std::size_t n = m.number_of_vertices();
   std::vector<char> pinned(n, 1);
@@ -230,8 +230,14 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     status.reason = "the region to fill covers a whole connected component: nothing anchors the base there";
     return status;
   }
-  Sparse L = uniform_laplacian(m);
-  Sparse A = Sparse(L.transpose()) * L;
+  // L^T L depends on the connectivity only: callers that fill repeatedly pass it in
+  Sparse own;
+  if(bilaplacian == nullptr)
+  {
+    const Sparse L = uniform_laplacian(m);
+    own = Sparse(L.transpose()) * L;
+  }
+  const Sparse& A = bilaplacian != nullptr ? *bilaplacian : own;
   if(fill_positions)
   {
     Eigen::MatrixXd X = to_matrix(base);
@@ -341,13 +347,12 @@ inline Segmentation_output segment_core(const std::vector<double>& h, const std:
                                         int orientation_choice, double user_threshold, double background_sigma = 0.)
 {
   Segmentation_output out;
-  const std::vector<char>& fit_set = active;
-  out.orientation = orientation_choice == AUTOMATIC_ORIENTATION ? detect_orientation(h, fit_set) : orientation_choice;
+  out.orientation = orientation_choice == AUTOMATIC_ORIENTATION ? detect_orientation(h, active) : orientation_choice;
   std::vector<double> g;
   g.reserve(h.size());
   double lo = std::numeric_limits<double>::max(), hi = -lo;
   for(std::size_t i = 0; i < h.size(); ++i)
-    if(active[i] && fit_set[i])
+    if(active[i])
     {
       g.push_back(out.orientation * h[i]);
       lo = std::min(lo, g.back());

@@ -85,12 +85,14 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
   // Rounds fill positions while the region grows; once it is stable (or the
   // rounds are spent), one last round fills normals for the final base.
   bool final_round = false;
+  const Sparse L = uniform_laplacian(m);
+  const Sparse bilaplacian = Sparse(L.transpose()) * L;
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
     if(round + 1 >= opt.refinement_iterations)
       final_round = true;
     std::vector<Vec3> base = m.points;
-    Solve_status s = fill_base_core(m, region, base, solver, !final_round);
+    Solve_status s = fill_base_core(m, region, base, solver, !final_round, &bilaplacian);
     if(!s.success)
     {
       out.status = s;
