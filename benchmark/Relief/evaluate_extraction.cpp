@@ -4,7 +4,11 @@
 // Quality of relief extraction on the synthetic suite and, when the folder is
 // given, on the real meshes whose true base is z = 0. Prints a Markdown table.
 //
-//   evaluate_extraction [--resolution N] [--real DIR] [--paper] [--filter TEXT]
+//   evaluate_extraction [--suite foundation|scan|all] [--resolution N] [--real DIR] [--paper] [--filter TEXT]
+//
+// The foundation suite: 5 bases x 4 reliefs x raised/lowered x irregular/regular.
+// The scan suite: textured and noisy backgrounds, several reliefs, a closed
+// sphere, reliefs cut by the boundary, and surfaces without relief.
 
 #include <CGAL/Relief/extract_relief.h>
 
@@ -39,10 +43,103 @@ static void print(const Row& r, double iou_bar, double base_bar)
   std::fflush(stdout);
 }
 
+struct Scan_case
+{
+  RS::Case c;
+  double iou_bar, base_bar; // the foundation bars, or those of the scan issue
+};
+
+static std::vector<Scan_case> scan_cases(int resolution)
+{
+  std::vector<Scan_case> cases;
+  auto add = [&](RS::Base b, RS::Shape s, bool lowered, double texture, bool random, double noise, double iou_bar,
+                 double base_bar) {
+    Scan_case k;
+    k.c.base = b;
+    k.c.shape = s;
+    k.c.lowered = lowered;
+    k.c.resolution = resolution;
+    k.c.texture = texture;
+    k.c.random_texture = random;
+    k.c.noise = noise;
+    k.c.seed = unsigned(std::hash<std::string>()(k.c.label()) % 100000u);
+    k.iou_bar = iou_bar;
+    k.base_bar = base_bar;
+    cases.push_back(k);
+  };
+  const RS::Base bases[] = {RS::Base::plane, RS::Base::cylinder, RS::Base::sphere, RS::Base::saddle};
+  int parity = 0;
+  for(RS::Base b : bases)
+    for(RS::Shape s : RS::all_shapes())
+    {
+      add(b, s, parity % 2, 0.15, false, 0., 0.95, 0.05);
+      add(b, s, (parity + 1) % 2, 0.15, true, 0., 0.95, 0.05);
+      add(b, s, parity % 2, 0., false, 0.03, 0.95, 0.05);
+      ++parity;
+    }
+  for(RS::Base b : bases)
+    add(b, RS::Shape::several, false, 0., false, 0., 0.97, 0.03);
+  add(RS::Base::plane, RS::Shape::several, true, 0.15, true, 0., 0.95, 0.05);
+  add(RS::Base::sphere, RS::Shape::several, false, 0.15, false, 0., 0.95, 0.05);
+  add(RS::Base::cylinder, RS::Shape::several, false, 0., false, 0.03, 0.95, 0.05);
+  add(RS::Base::closed_sphere, RS::Shape::several, false, 0., false, 0., 0.97, 0.03);
+  add(RS::Base::closed_sphere, RS::Shape::several, true, 0., false, 0., 0.97, 0.03);
+  add(RS::Base::closed_sphere, RS::Shape::several, false, 0.15, true, 0., 0.95, 0.05);
+  add(RS::Base::closed_sphere, RS::Shape::several, false, 0., false, 0.03, 0.95, 0.05);
+  for(RS::Base b : {RS::Base::plane, RS::Base::cylinder, RS::Base::sphere})
+    add(b, RS::Shape::edge, false, 0., false, 0., 0., 1.);
+  for(RS::Base b : {RS::Base::plane, RS::Base::cylinder, RS::Base::sphere, RS::Base::saddle, RS::Base::waves,
+                    RS::Base::closed_sphere})
+  {
+    add(b, RS::Shape::none, false, 0., false, 0., 1., 1.);
+    add(b, RS::Shape::none, false, 0., false, 0.03, 1., 1.);
+    add(b, RS::Shape::none, false, 0.15, true, 0., 1., 1.);
+  }
+  return cases;
+}
+
+// One case of the scan suite. The bar: IoU and base error as given; every
+// relief found and no spurious component; no relief where there is none; a
+// warning when the relief reaches the boundary.
+static bool run_scan_case(const Scan_case& k, int rounds, double& iou_sum, int& count)
+{
+  RS::Ground_truth g = RS::generate(k.c);
+  auto r = CGAL::Relief::extract_relief(g.mesh, RP::refinement_iterations(rounds));
+  double iou = 0., base_error = 1.;
+  RS::Component_match cm;
+  bool warned = false;
+  if(r.success)
+  {
+    iou = RS::label_iou(r.is_relief, g.label);
+    base_error = RS::base_rms_error(g.base, r.base_points, g.label) / k.c.relief_height;
+    cm = RS::match_components(r.component_ids, g.component, g.label, g.number_of_components);
+    for(const auto& c : r.components)
+      warned = warned || c.touches_boundary;
+  }
+  bool pass = r.success && cm.missed == 0 && cm.spurious == 0;
+  if(k.c.shape == RS::Shape::none)
+    pass = pass && r.number_of_relief_vertices == 0;
+  else if(k.c.shape == RS::Shape::edge)
+    pass = pass && warned;
+  else
+    pass = pass && iou >= k.iou_bar && base_error <= k.base_bar;
+  std::printf("| %-52s | %6zu | %6.4f | %6.2f%% | %d/%d | %d | %4.1f | %-4s | %5.2f | %s |\n", k.c.label().c_str(),
+              g.mesh.number_of_vertices(), iou, 100. * base_error, cm.found, g.number_of_components, cm.spurious,
+              r.detail_scale / RS::mean_edge_length(g.mesh), r.confidence == CGAL::Relief::Extraction_confidence::low ? "low" : "high",
+              r.times.total(), pass ? "pass" : "FAIL");
+  std::fflush(stdout);
+  if(k.c.shape != RS::Shape::none && k.c.shape != RS::Shape::edge)
+  {
+    iou_sum += iou;
+    ++count;
+  }
+  return pass;
+}
+
 int main(int argc, char** argv)
 {
   int resolution = 150;
-  std::string real_dir, filter;
+  std::string real_dir, filter, suite = "foundation";
   bool paper = false;
   for(int i = 1; i < argc; ++i)
   {
@@ -50,21 +147,48 @@ int main(int argc, char** argv)
       resolution = std::atoi(argv[++i]);
     else if(!std::strcmp(argv[i], "--real") && i + 1 < argc)
       real_dir = argv[++i];
+    else if(!std::strcmp(argv[i], "--suite") && i + 1 < argc)
+      suite = argv[++i];
     else if(!std::strcmp(argv[i], "--filter") && i + 1 < argc)
       filter = argv[++i];
     else if(!std::strcmp(argv[i], "--paper"))
       paper = true;
     else
     {
-      std::fprintf(stderr, "usage: %s [--resolution N] [--real DIR] [--paper] [--filter TEXT]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--suite foundation|scan|all] [--resolution N] [--real DIR] [--paper] [--filter TEXT]\n", argv[0]);
       return 1;
     }
   }
+  if(suite != "foundation" && suite != "scan" && suite != "all")
+  {
+    std::fprintf(stderr, "--suite takes foundation, scan or all\n");
+    return 1;
+  }
   const int rounds = paper ? 0 : 12;
+  int failures = 0;
+  if(suite != "foundation")
+  {
+    std::printf("| scan case | vertices | IoU | base error | reliefs found | spurious | detail / h | confidence | s | bar |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    double iou_sum = 0.;
+    int count = 0, total = 0, scan_failures = 0;
+    for(const Scan_case& k : scan_cases(resolution))
+    {
+      if(!filter.empty() && k.c.label().find(filter) == std::string::npos)
+        continue;
+      ++total;
+      scan_failures += !run_scan_case(k, rounds, iou_sum, count);
+    }
+    std::printf("\nscan: %d cases, mean IoU %.4f over the %d with a relief, %d below the bar\n\n", total,
+                count ? iou_sum / count : 0., count, scan_failures);
+    failures += scan_failures;
+    if(suite == "scan")
+      return failures == 0 ? 0 : 4;
+  }
   std::printf("| case | vertices | IoU | base error / relief height | seconds | rounds | bar |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   double iou_sum = 0., worst_iou = 1., worst_base = 0.;
-  int count = 0, failures = 0;
+  int count = 0;
   for(RS::Base b : RS::all_bases())
     for(RS::Shape s : RS::all_shapes())
       for(int lowered = 0; lowered < 2; ++lowered)

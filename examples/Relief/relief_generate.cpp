@@ -3,9 +3,12 @@
 //
 // Writes a synthetic relief mesh with its ground truth.
 //
-//   relief_generate [--base plane|cylinder|sphere|saddle|waves] [--shape disc|ring|strokes|domes]
+//   relief_generate [--base plane|cylinder|sphere|saddle|waves|closed_sphere]
+//                   [--shape disc|ring|strokes|domes|several|edge|none]
 //                   [--lowered] [--regular] [--resolution N] [--seed S]
+//                   [--texture FRACTION] [--random-texture] [--noise FRACTION]
 //                   -o OUT.off [--truth-heights H.txt] [--truth-labels L.txt] [--truth-base B.off]
+//                   [--truth-components C.txt]
 
 #include "synthetic/synthetic_relief.h"
 
@@ -22,7 +25,7 @@ namespace RS = Relief_synthetic;
 int main(int argc, char** argv)
 {
   RS::Case c;
-  std::string out, truth_heights, truth_labels, truth_base;
+  std::string out, truth_heights, truth_labels, truth_base, truth_components;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -31,7 +34,8 @@ int main(int argc, char** argv)
     {
       const std::string v = argv[++i];
       bool found = false;
-      for(RS::Base b : RS::all_bases())
+      for(RS::Base b : {RS::Base::plane, RS::Base::cylinder, RS::Base::sphere, RS::Base::saddle, RS::Base::waves,
+                        RS::Base::closed_sphere})
         if(RS::name(b) == v)
         {
           c.base = b;
@@ -47,7 +51,9 @@ int main(int argc, char** argv)
     {
       const std::string v = argv[++i];
       bool found = false;
-      for(RS::Shape s : RS::all_shapes())
+      std::vector<RS::Shape> shapes = RS::all_shapes();
+      shapes.insert(shapes.end(), RS::special_shapes().begin(), RS::special_shapes().end());
+      for(RS::Shape s : shapes)
         if(RS::name(s) == v)
         {
           c.shape = s;
@@ -67,6 +73,14 @@ int main(int argc, char** argv)
       c.resolution = std::atoi(argv[++i]);
     else if(a == "--seed" && has_value)
       c.seed = unsigned(std::strtoul(argv[++i], nullptr, 10));
+    else if(a == "--texture" && has_value)
+      c.texture = std::atof(argv[++i]);
+    else if(a == "--random-texture")
+      c.random_texture = true;
+    else if(a == "--noise" && has_value)
+      c.noise = std::atof(argv[++i]);
+    else if(a == "--truth-components" && has_value)
+      truth_components = argv[++i];
     else if(a == "-o" && has_value)
       out = argv[++i];
     else if(a == "--truth-heights" && has_value)
@@ -77,15 +91,21 @@ int main(int argc, char** argv)
       truth_base = argv[++i];
     else
     {
-      std::cerr << "usage: relief_generate [--base plane|cylinder|sphere|saddle|waves] "
-                   "[--shape disc|ring|strokes|domes] [--lowered] [--regular] [--resolution N] [--seed S] "
-                   "-o OUT.off [--truth-heights H.txt] [--truth-labels L.txt] [--truth-base B.off]\n";
+      std::cerr << "usage: relief_generate [--base plane|cylinder|sphere|saddle|waves|closed_sphere] "
+                   "[--shape disc|ring|strokes|domes|several|edge|none] [--lowered] [--regular] [--resolution N] "
+                   "[--seed S] [--texture FRACTION] [--random-texture] [--noise FRACTION] -o OUT.off "
+                   "[--truth-heights H.txt] [--truth-labels L.txt] [--truth-base B.off] [--truth-components C.txt]\n";
       return 1;
     }
   }
   if(out.empty())
   {
     std::cerr << "relief_generate: -o OUT.off is required\n";
+    return 1;
+  }
+  if(!(c.texture >= 0. && c.texture <= 1.) || !(c.noise >= 0. && c.noise <= 1.))
+  {
+    std::cerr << "relief_generate: --texture and --noise take a fraction of the relief height in [0, 1]\n";
     return 1;
   }
   if(c.resolution < 8 || c.resolution > 4000)
@@ -116,6 +136,12 @@ int main(int argc, char** argv)
     std::ofstream s(truth_labels);
     for(int l : g.label)
       s << l << '\n';
+  }
+  if(!truth_components.empty())
+  {
+    std::ofstream s(truth_components);
+    for(int k : g.component)
+      s << k << '\n';
   }
   std::cout << c.label() << ": " << g.mesh.number_of_vertices() << " vertices, relief height " << g.relief_height
             << ", written to " << out << "\n";

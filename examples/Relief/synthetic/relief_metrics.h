@@ -11,6 +11,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -49,6 +50,55 @@ double base_rms_error(const Mesh& true_base, const std::vector<Point>& base_poin
       ++count;
     }
   return count == 0 ? 0. : std::sqrt(s / double(count));
+}
+
+struct Component_match
+{
+  int found = 0;    // true reliefs with at least half of their vertices above 30% labelled relief
+  int missed = 0;
+  int spurious = 0; // labelled components that touch no true relief (texture or noise taken for relief)
+};
+
+/// Compares the labelled components with the true ones (`truth_component`: the
+/// 1-based id of the relief each vertex belongs to, 0 background).
+inline Component_match match_components(const std::vector<int>& predicted, const std::vector<int>& truth_component,
+                                        const std::vector<int>& truth_label, int number_of_true_components)
+{
+  Component_match r;
+  int predicted_count = 0;
+  for(int c : predicted)
+    predicted_count = std::max(predicted_count, c);
+  std::vector<std::size_t> hit(std::size_t(number_of_true_components) + 1, 0), core(hit.size(), 0);
+  std::vector<char> real(std::size_t(predicted_count) + 1, 0);
+  for(std::size_t i = 0; i < predicted.size(); ++i)
+  {
+    const std::size_t t = std::size_t(truth_component[i]);
+    if(truth_label[i] == 1)
+    {
+      ++core[t];
+      hit[t] += predicted[i] > 0;
+    }
+    if(predicted[i] > 0 && t > 0)
+      real[std::size_t(predicted[i])] = 1;
+  }
+  for(int k = 1; k <= number_of_true_components; ++k)
+    (2 * hit[std::size_t(k)] >= core[std::size_t(k)] && core[std::size_t(k)] > 0 ? r.found : r.missed) += 1;
+  for(int c = 1; c <= predicted_count; ++c)
+    r.spurious += !real[std::size_t(c)];
+  return r;
+}
+
+template <typename Mesh>
+double mean_edge_length(const Mesh& m)
+{
+  double total = 0.;
+  std::size_t count = 0;
+  for(auto e : edges(m))
+  {
+    total += std::sqrt(CGAL::to_double(CGAL::squared_distance(m.point(source(e, m)), m.point(target(e, m)))));
+    ++count;
+  }
+  return count == 0 ? 0. : total / double(count);
 }
 
 } // namespace Relief_synthetic

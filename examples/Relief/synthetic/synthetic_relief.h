@@ -2,14 +2,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Synthetic reliefs with known ground truth: a smooth base surface (plane,
-// cylinder patch, sphere cap, saddle, waves) carrying a relief (disc, ring,
-// strokes, overlapping domes), raised or lowered, on a regular or irregular
-// triangulation. Used by the tests, the evaluation program and `relief_generate`.
+// cylinder patch, sphere cap, saddle, waves, or a whole closed sphere) carrying
+// a relief (disc, ring, strokes, overlapping domes, several separate reliefs, a
+// relief cut by the boundary, or none), raised or lowered, on a regular or
+// irregular triangulation, optionally with a background texture and scan noise.
+// Used by the tests, the evaluation programs and `relief_generate`.
 
 #ifndef CGAL_RELIEF_SYNTHETIC_RELIEF_H
 #define CGAL_RELIEF_SYNTHETIC_RELIEF_H
 
 #include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/convex_hull_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -29,8 +32,8 @@ using Point = Kernel::Point_3;
 using Vector = Kernel::Vector_3;
 using Mesh = CGAL::Surface_mesh<Point>;
 
-enum class Base { plane, cylinder, sphere, saddle, waves };
-enum class Shape { disc, ring, strokes, domes };
+enum class Base { plane, cylinder, sphere, saddle, waves, closed_sphere };
+enum class Shape { disc, ring, strokes, domes, several, edge, none };
 
 inline const std::vector<Base>& all_bases()
 {
@@ -42,10 +45,18 @@ inline const std::vector<Shape>& all_shapes()
   static const std::vector<Shape> s = {Shape::disc, Shape::ring, Shape::strokes, Shape::domes};
   return s;
 }
+/// The shapes beyond the foundation suite: several separate reliefs, a relief
+/// cut by the mesh boundary, and no relief at all.
+inline const std::vector<Shape>& special_shapes()
+{
+  static const std::vector<Shape> s = {Shape::several, Shape::edge, Shape::none};
+  return s;
+}
 inline std::string name(Base b)
 {
   switch(b)
   {
+    case Base::closed_sphere: return "closed_sphere";
     case Base::plane: return "plane";
     case Base::cylinder: return "cylinder";
     case Base::sphere: return "sphere";
@@ -60,6 +71,9 @@ inline std::string name(Shape s)
     case Shape::disc: return "disc";
     case Shape::ring: return "ring";
     case Shape::strokes: return "strokes";
+    case Shape::several: return "several";
+    case Shape::edge: return "edge";
+    case Shape::none: return "none";
     default: return "domes";
   }
 }
@@ -71,14 +85,28 @@ struct Case
   bool lowered = false;
   bool irregular = true;
   int resolution = 150;        // samples along each side of the parameter square
-  double relief_height = 0.08; // the parameter square is [-1, 1]^2
+  double relief_height = 0.08; // the parameter square is [-1, 1]^2; the closed sphere has radius 1
+  double texture = 0.;         // background texture amplitude, as a fraction of relief_height
+  bool random_texture = false; // value noise instead of a periodic pattern
+  double noise = 0.;           // Gaussian noise on each coordinate, as a fraction of relief_height
   unsigned seed = 1;
 
   std::string label() const
   {
-    return name(base) + "/" + name(shape) + (lowered ? "/lowered" : "/raised") + (irregular ? "/irregular" : "/regular");
+    std::string l = name(base) + "/" + name(shape) + (lowered ? "/lowered" : "/raised");
+    if(base != Base::closed_sphere)
+      l += irregular ? "/irregular" : "/regular";
+    if(texture > 0.)
+      l += (random_texture ? "/random-texture-" : "/periodic-texture-") + std::to_string(int(100. * texture + 0.5)) + "%";
+    if(noise > 0.)
+      l += "/noise-" + std::to_string(int(100. * noise + 0.5)) + "%";
+    return l;
   }
 };
+
+/// Wavelength of the background texture in sample spacings: fine detail, 4.5
+/// times narrower than the narrowest relief slope of the suite at any resolution.
+constexpr double texture_wavelength_in_samples = 6.;
 
 struct Ground_truth
 {
@@ -86,6 +114,8 @@ struct Ground_truth
   Mesh base;                       // the true base, same connectivity
   std::vector<double> height;      // signed true height of each vertex over the base
   std::vector<int> label;          // 1 relief, 0 background, -1 low slope (left out of IoU)
+  std::vector<int> component;      // 1-based id of the relief a vertex belongs to (slopes included), 0 background
+  int number_of_components = 0;    // separate reliefs on the surface
   double relief_height = 0.;       // largest |height|
 };
 
@@ -106,11 +136,39 @@ inline double segment_distance(double u, double v, double ax, double ay, double 
 
 // Relief profile in [0, 1] and the height of the feature that dominates there
 // (for the slope exclusion of the IoU: "below 30% of the relief's height").
-inline void profile(Shape s, double u, double v, double& r, double& local_top)
+inline void profile(Shape s, double u, double v, double& r, double& local_top, int& component)
 {
   local_top = 1.;
+  component = 1;
   switch(s)
   {
+    case Shape::none:
+      r = 0.;
+      return;
+    case Shape::edge:
+      // a disc whose centre is 0.15 inside the boundary u = 1: the boundary cuts it
+      r = smoothstep((0.4 - std::hypot(u - 0.85, v - 0.1)) / 0.1);
+      return;
+    case Shape::several:
+    {
+      // four separate reliefs at least 0.2 apart: a disc, a dome, a bar and a ring
+      const double disc = smoothstep((0.25 - std::hypot(u + 0.5, v + 0.45)) / 0.08);
+      const double q = std::hypot(u - 0.45, v - 0.45) / 0.3;
+      const double dome = q < 1. ? 0.7 * std::pow(1. - q * q, 1.5) : 0.;
+      const double bar = smoothstep((0.1 - segment_distance(u, v, -0.7, 0.45, -0.05, 0.45)) / 0.06);
+      const double d = std::hypot(u - 0.45, v + 0.4);
+      const double ring = std::min(smoothstep((0.35 - d) / 0.07), smoothstep((d - 0.15) / 0.07));
+      const double values[4] = {disc, dome, bar, ring};
+      r = 0.;
+      for(int k = 0; k < 4; ++k)
+        if(values[k] > r)
+        {
+          r = values[k];
+          component = k + 1;
+        }
+      local_top = component == 2 ? 0.7 : 1.;
+      return;
+    }
     case Shape::disc:
       r = smoothstep((0.45 - std::hypot(u - 0.1, v + 0.05)) / 0.12);
       return;
@@ -196,6 +254,164 @@ inline void embed(Base b, double u, double v, Kernel::Point_3& p, Kernel::Vector
   }
 }
 
+inline int number_of_components(Shape s)
+{
+  return s == Shape::none ? 0 : (s == Shape::several ? 4 : 1);
+}
+
+/// A texture in [-1, 1] of wavelength `wavelength` at a base point: a product of
+/// cosines, or smooth value noise from a hashed lattice of half that spacing.
+inline double texture(const Point& p, double wavelength, bool random, unsigned seed)
+{
+  if(!random)
+  {
+    const double k = 2. * M_PI / wavelength;
+    return std::cos(k * p.x()) * std::cos(k * p.y()) * std::cos(k * p.z());
+  }
+  const double cell = 0.5 * wavelength;
+  const double x[3] = {p.x() / cell, p.y() / cell, p.z() / cell};
+  long base[3];
+  double w[3];
+  for(int a = 0; a < 3; ++a)
+  {
+    base[a] = long(std::floor(x[a]));
+    w[a] = smoothstep(x[a] - double(base[a]));
+  }
+  auto lattice = [&](long i, long j, long k) {
+    unsigned long h = (unsigned long)(i) * 73856093ul ^ (unsigned long)(j) * 19349663ul ^ (unsigned long)(k) * 83492791ul ^
+                      (unsigned long)(seed) * 2654435761ul;
+    h ^= h >> 13;
+    h *= 0x5bd1e995ul;
+    h ^= h >> 15;
+    return 2. * double(h % 100000ul) / 99999. - 1.;
+  };
+  double value = 0.;
+  for(int c = 0; c < 8; ++c)
+  {
+    const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+    const double weight = (di ? w[0] : 1. - w[0]) * (dj ? w[1] : 1. - w[1]) * (dk ? w[2] : 1. - w[2]);
+    value += weight * lattice(base[0] + di, base[1] + dj, base[2] + dk);
+  }
+  return value;
+}
+
+// Reliefs on the closed unit sphere: (direction, angular radius, relative height).
+// Six separate discs and domes, at least 0.4 rad apart.
+inline void sphere_profile(const Vector& d, double& r, double& local_top, int& component)
+{
+  static const double feature[][5] = {{0., 0., 1., 0.45, 1.},  {1., 0., 0., 0.35, 0.8},   {-1., 0., 0., 0.4, 1.},
+                                      {0., 1., 0., 0.3, 0.6}, {0., -1., 0.2, 0.35, 1.}, {0., 0., -1., 0.5, 0.7}};
+  r = 0.;
+  local_top = 1.;
+  component = 0;
+  for(int k = 0; k < 6; ++k)
+  {
+    const Vector a(feature[k][0], feature[k][1], feature[k][2]);
+    const double angle = std::acos(std::max(-1., std::min(1., d * a / std::sqrt(a.squared_length()))));
+    double val;
+    if(k % 2 == 0) // a disc with a smooth slope
+      val = feature[k][4] * smoothstep((feature[k][3] - angle) / 0.1);
+    else // a dome
+    {
+      const double q = angle / feature[k][3];
+      val = q < 1. ? feature[k][4] * std::pow(1. - q * q, 1.5) : 0.;
+    }
+    if(val > r)
+    {
+      r = val;
+      local_top = feature[k][4];
+      component = k + 1;
+    }
+  }
+}
+
+// Adds a vertex of the relief mesh and of the true base, with its truth, the
+// texture along the base normal and the scan noise on the position.
+class Vertex_maker
+{
+public:
+  Vertex_maker(const Case& c, double step, Ground_truth& g)
+    : m_case(c), m_wavelength(texture_wavelength_in_samples * step), m_truth(g), m_rng(c.seed + 7919u),
+      m_noise(0., 1.)
+  {}
+
+  std::pair<Mesh::Vertex_index, Mesh::Vertex_index> operator()(const Point& p, const Vector& n, double r, double top,
+                                                               int component)
+  {
+    const double sign = m_case.lowered ? -1. : 1.;
+    const double h = sign * m_case.relief_height * r;
+    Point q = p + h * n;
+    if(m_case.texture > 0.)
+      q = q + m_case.texture * m_case.relief_height * texture(p, m_wavelength, m_case.random_texture, m_case.seed) * n;
+    if(m_case.noise > 0.)
+    {
+      const double s = m_case.noise * m_case.relief_height;
+      q = q + Vector(s * m_noise(m_rng), s * m_noise(m_rng), s * m_noise(m_rng));
+    }
+    m_truth.height.push_back(h);
+    m_truth.label.push_back(r <= 0. ? 0 : (r >= 0.3 * top ? 1 : -1));
+    m_truth.component.push_back(r <= 0. ? 0 : component);
+    m_truth.relief_height = std::max(m_truth.relief_height, std::abs(h));
+    return {m_truth.mesh.add_vertex(q), m_truth.base.add_vertex(p)};
+  }
+
+private:
+  const Case& m_case;
+  double m_wavelength;
+  Ground_truth& m_truth;
+  std::mt19937 m_rng;
+  std::normal_distribution<double> m_noise;
+};
+
+// A whole unit sphere: resolution^2 points of a Fibonacci lattice (jittered
+// when irregular), triangulated by their convex hull, with six reliefs.
+inline Ground_truth generate_closed_sphere(const Case& c)
+{
+  const std::size_t count = std::size_t(c.resolution) * std::size_t(c.resolution);
+  std::mt19937 rng(c.seed);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  const double golden = M_PI * (3. - std::sqrt(5.));
+  std::vector<Point> points;
+  points.reserve(count);
+  for(std::size_t k = 0; k < count; ++k)
+  {
+    const double t = (double(k) + 0.5 + (c.irregular ? jitter(rng) : 0.)) / double(count);
+    const double z = 1. - 2. * std::min(1., std::max(0., t));
+    const double rho = std::sqrt(std::max(0., 1. - z * z));
+    const double phi = golden * double(k) + (c.irregular ? 0.5 * jitter(rng) : 0.);
+    points.emplace_back(rho * std::cos(phi), rho * std::sin(phi), z);
+  }
+  Mesh hull;
+  CGAL::convex_hull_3(points.begin(), points.end(), hull);
+  Ground_truth g;
+  const double step = std::sqrt(4. * M_PI / double(count));
+  Vertex_maker make(c, step, g);
+  std::vector<Mesh::Vertex_index> vm(hull.number_of_vertices()), vb(hull.number_of_vertices());
+  for(auto v : hull.vertices())
+  {
+    const Point& p = hull.point(v);
+    const Vector d = (p - CGAL::ORIGIN) / std::sqrt((p - CGAL::ORIGIN).squared_length());
+    const Point on_sphere = CGAL::ORIGIN + d;
+    double r = 0., top = 1.;
+    int component = 0;
+    if(c.shape != Shape::none)
+      sphere_profile(d, r, top, component);
+    const auto pair = make(on_sphere, d, r, top, component);
+    vm[std::size_t(v)] = pair.first;
+    vb[std::size_t(v)] = pair.second;
+  }
+  for(auto f : hull.faces())
+  {
+    std::vector<std::size_t> t;
+    for(auto v : vertices_around_face(hull.halfedge(f), hull))
+      t.push_back(std::size_t(v));
+    g.mesh.add_face(vm[t[0]], vm[t[1]], vm[t[2]]);
+    g.base.add_face(vb[t[0]], vb[t[1]], vb[t[2]]);
+  }
+  g.number_of_components = c.shape == Shape::none ? 0 : 6;
+  return g;
+}
+
 } // namespace detail
 
 /// Builds the case. Throws std::invalid_argument for a resolution below 8.
@@ -203,6 +419,8 @@ inline Ground_truth generate(const Case& c)
 {
   if(c.resolution < 8)
     throw std::invalid_argument("resolution must be at least 8");
+  if(c.base == Base::closed_sphere)
+    return detail::generate_closed_sphere(c);
   const int N = c.resolution;
   const double step = 2. / double(N - 1);
   std::mt19937 rng(c.seed);
@@ -268,7 +486,7 @@ inline Ground_truth generate(const Case& c)
   }
 
   Ground_truth g;
-  const double sign = c.lowered ? -1. : 1.;
+  detail::Vertex_maker make(c, step, g);
   std::vector<Mesh::Vertex_index> vm, vb;
   for(const auto& q : uv)
   {
@@ -276,19 +494,18 @@ inline Ground_truth generate(const Case& c)
     Vector n;
     detail::embed(c.base, q[0], q[1], p, n);
     double r, top;
-    detail::profile(c.shape, q[0], q[1], r, top);
-    const double h = sign * c.relief_height * r;
-    vm.push_back(g.mesh.add_vertex(p + h * n));
-    vb.push_back(g.base.add_vertex(p));
-    g.height.push_back(h);
-    g.label.push_back(r <= 0. ? 0 : (r >= 0.3 * top ? 1 : -1));
-    g.relief_height = std::max(g.relief_height, std::abs(h));
+    int component;
+    detail::profile(c.shape, q[0], q[1], r, top, component);
+    const auto pair = make(p, n, r, top, component);
+    vm.push_back(pair.first);
+    vb.push_back(pair.second);
   }
   for(const auto& t : tris)
   {
     g.mesh.add_face(vm[t[0]], vm[t[1]], vm[t[2]]);
     g.base.add_face(vb[t[0]], vb[t[1]], vb[t[2]]);
   }
+  g.number_of_components = detail::number_of_components(c.shape);
   return g;
 }
 

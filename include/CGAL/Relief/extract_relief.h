@@ -22,12 +22,34 @@ namespace Relief {
 /// Seconds spent in each stage of `extract_relief()`.
 struct Extraction_times
 {
+  double remove_detail = 0.;    ///< choice of the detail scale and low-pass of the positions
   double smooth_normals = 0.;   ///< Section 3.1
   double reconstruct_base = 0.; ///< Section 3.2
   double compute_heights = 0.;  ///< Section 3.3, first heights
   double segment = 0.;          ///< Section 3.3, first segmentation
   double refine = 0.;           ///< base refill under the relief, heights and segmentation again
-  double total() const { return smooth_normals + reconstruct_base + compute_heights + segment + refine; }
+  double total() const { return remove_detail + smooth_normals + reconstruct_base + compute_heights + segment + refine; }
+};
+
+/// \ingroup PkgReliefRef
+/// One connected relief region of `extract_relief()`.
+template <typename Point>
+struct Relief_component
+{
+  int id = 0;                        ///< 1, 2, ... by decreasing vertex count
+  std::size_t number_of_vertices = 0;
+  double area = 0.;                  ///< a third of the area of the faces around each of its vertices
+  double max_height = 0.;            ///< largest |height| over the base
+  Point bbox_min, bbox_max;          ///< axis-aligned bounding box of its input vertices
+  bool touches_boundary = false;     ///< it reaches the mesh (or region of interest) boundary
+};
+
+/// \ingroup PkgReliefRef
+/// How much the extraction can be trusted.
+enum class Extraction_confidence
+{
+  high, ///< a background surrounds the relief and stands clearly apart from it
+  low   ///< see `Extraction_result::warnings`: the base is partly guessed
 };
 
 /// \ingroup PkgReliefRef
@@ -46,6 +68,20 @@ struct Extraction_result : Segmentation_result
   std::vector<double> heights;
   /// `true` for relief vertices.
   std::vector<bool> is_relief;
+  /// Id of the relief component of every vertex (see `components`), 0 for the background.
+  std::vector<int> component_ids;
+  /// The connected relief regions, largest first.
+  std::vector<Relief_component<Point> > components;
+  /// Wavelength of the fine detail (texture, noise) removed before the base was
+  /// sought, in input units; 0 when none was.
+  double detail_scale = 0.;
+  /// `true` when a closed part was anchored on its largest patch of reliable normals.
+  bool anchored_on_background_patch = false;
+  /// `low` when some warning below says the base is partly guessed.
+  Extraction_confidence confidence = Extraction_confidence::high;
+  /// One line per thing the user should know: a relief reaching the boundary, a relief
+  /// covering most of the surface, a relief barely above the background.
+  std::vector<std::string> warnings;
   /// Rounds of base refill that were run.
   int refinement_rounds = 0;
   /// Time of each stage.
@@ -77,8 +113,24 @@ struct Extraction_result : Segmentation_result
 ///     \cgalParamType{int}
 ///     \cgalParamDefault{2}
 ///   \cgalParamNEnd
-///   \cgalParamNBegin{base_point_map, height_map, is_relief_map}
-///     \cgalParamDescription{optional vertex property maps that also receive the results}
+///   \cgalParamNBegin{detail_scale}
+///     \cgalParamDescription{wavelength, in input units, below which shapes are texture or noise:
+///       removed before the base is sought (the heights are still measured on the input);
+///       0 removes nothing}
+///     \cgalParamType{double}
+///     \cgalParamDefault{automatic: the smallest of 0, 2, 4, 8, 16 mean edge lengths that leaves
+///       coherent patches of reliable normals}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{region_of_interest_map}
+///     \cgalParamDescription{a vertex property map to `bool`: only the faces whose three vertices are
+///       `true` are processed, and the region's boundary anchors the base. Outside it, the base is the
+///       input, heights are 0 and nothing is relief. Needed on a closed mesh when the automatic
+///       anchoring (the largest patch of reliable normals) is not the background.}
+///     \cgalParamDefault{the whole mesh}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{base_point_map, height_map, is_relief_map, component_map}
+///     \cgalParamDescription{optional vertex property maps that also receive the results
+///       (`component_map` gets the `int` component id, 0 for background)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{progress_callback}
 ///     \cgalParamDescription{called with the name of each stage as it starts}
@@ -106,6 +158,7 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
     return result;
   }
   internal::Extraction_options opt;
+  opt.detail_scale = choose_parameter(get_parameter(np, internal_np::detail_scale), -1.);
   opt.smoothing_scale = choose_parameter(get_parameter(np, internal_np::smoothing_scale), 0.);
   opt.reliable_normal_cosine = choose_parameter(get_parameter(np, internal_np::reliable_normal_cosine), 0.99);
   opt.reliable_erosion_rings = choose_parameter(get_parameter(np, internal_np::reliable_erosion_rings), 2);
@@ -116,8 +169,27 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
   const internal::Progress progress =
     choose_parameter(get_parameter(np, internal_np::progress_callback), internal::Progress());
 
+  const internal::Mesh_arrays* arrays = &ctx.arrays;
+  internal::Mesh_arrays region_arrays;
+  if constexpr(!is_default_parameter<NamedParameters, internal_np::region_of_interest_map_t>::value)
+  {
+    const auto roi_map = get_parameter(np, internal_np::region_of_interest_map);
+    std::vector<char> roi(ctx.number.size(), 0);
+    for(std::size_t i = 0; i < roi.size(); ++i)
+      roi[i] = get(roi_map, ctx.number[i]) ? 1 : 0;
+    region_arrays = internal::restrict_to_region(ctx.arrays, roi);
+    if(region_arrays.faces.empty())
+    {
+      result.success = false;
+      result.message = "the region of interest contains no face (a face needs its three vertices in the region)";
+      return result;
+    }
+    arrays = &region_arrays;
+  }
+
   auto solver = internal::get_solver(np);
-  const internal::Extraction_output out = internal::extract_core(ctx.arrays, opt, solver, progress);
+  const internal::Extraction_output out = internal::extract_core(*arrays, opt, solver, progress);
+  result.times.remove_detail = out.times.remove_detail;
   result.times.smooth_normals = out.times.smooth_normals;
   result.times.reconstruct_base = out.times.reconstruct_base;
   result.times.compute_heights = out.times.compute_heights;
@@ -137,6 +209,24 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
   result.base_points.reserve(out.base.size());
   for(const internal::Vec3& p : out.base)
     result.base_points.emplace_back(p.x(), p.y(), p.z());
+  result.detail_scale = out.detail_scale;
+  result.anchored_on_background_patch = out.anchored_on_reliable;
+  result.component_ids = out.components;
+  for(const internal::Component_summary& c :
+      internal::summarize_components(*arrays, out.heights, out.components, out.number_of_components))
+  {
+    Relief_component<Point> rc;
+    rc.id = c.id;
+    rc.number_of_vertices = c.vertices;
+    rc.area = c.area;
+    rc.max_height = c.max_height;
+    rc.bbox_min = Point(c.lo.x(), c.lo.y(), c.lo.z());
+    rc.bbox_max = Point(c.hi.x(), c.hi.y(), c.hi.z());
+    rc.touches_boundary = c.touches_boundary;
+    result.components.push_back(rc);
+  }
+  result.warnings = out.warnings;
+  result.confidence = out.warnings.empty() ? Extraction_confidence::high : Extraction_confidence::low;
 
   if constexpr(!is_default_parameter<NamedParameters, internal_np::base_point_map_t>::value)
     internal::write_map(ctx.number, get_parameter(np, internal_np::base_point_map), result.base_points,
@@ -144,6 +234,9 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
   if constexpr(!is_default_parameter<NamedParameters, internal_np::height_map_t>::value)
     internal::write_map(ctx.number, get_parameter(np, internal_np::height_map), result.heights,
                         [](double x) { return x; });
+  if constexpr(!is_default_parameter<NamedParameters, internal_np::component_map_t>::value)
+    internal::write_map(ctx.number, get_parameter(np, internal_np::component_map), result.component_ids,
+                        [](int c) { return c; });
   if constexpr(!is_default_parameter<NamedParameters, internal_np::is_relief_map_t>::value)
     internal::write_map(ctx.number, get_parameter(np, internal_np::is_relief_map), out.segmentation.relief,
                         [](char c) { return c != 0; });

@@ -55,11 +55,9 @@ inline double effective_smoothing_scale(const Mesh_arrays& m, double requested)
 /// Eq. (3): reliable normals are hard constraints (the limit of the paper's
 /// large weight w), and the rest minimise ||L N||^2.
 template <typename Solver>
-Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, double reliable_cosine,
-                                            int erosion_rings, const std::vector<char>* forced_unreliable,
-                                            Solver& solver)
+Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver& solver,
+                                      std::vector<Vec3>& smoothed_normals, Sparse* bilaplacian_out = nullptr)
 {
-  Normal_smoothing_output out;
   const std::size_t n = m.number_of_vertices();
   const double h = m.mean_edge_length;
   const std::vector<Vec3> normals = vertex_normals(m, m.points);
@@ -70,6 +68,8 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
   std::vector<char> pinned(n, 0);
   Sparse L = uniform_laplacian(m);
   Sparse A = Sparse(L.transpose()) * L;
+  if(bilaplacian_out != nullptr)
+    *bilaplacian_out = A;
   Eigen::MatrixXd X = to_matrix(m.points), B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
   std::vector<Eigen::Triplet<double> > diag;
   for(std::size_t i = 0; i < n; ++i)
@@ -89,14 +89,46 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
   Sparse D(static_cast<int>(n), static_cast<int>(n));
   D.setFromTriplets(diag.begin(), diag.end());
   A += D;
-  out.status = solve_pinned(A, B, pinned, X, solver);
-  if(!out.status.success)
-    return out;
-  const std::vector<Vec3> smoothed_normals = vertex_normals(m, to_points(X));
+  const Solve_status status = solve_pinned(A, B, pinned, X, solver);
+  if(status.success)
+    smoothed_normals = vertex_normals(m, to_points(X));
+  return status;
+}
 
-  std::vector<char> reliable(n, 0);
-  for(std::size_t i = 0; i < n; ++i)
-    reliable[i] = (m.valence(i) > 0 && normals[i].dot(smoothed_normals[i]) >= reliable_cosine) ? 1 : 0;
+/// The vertices whose normal is within `reliable_cosine` of the smoothed one.
+inline std::vector<char> normals_agreeing(const Mesh_arrays& m, const std::vector<Vec3>& normals,
+                                          const std::vector<Vec3>& smoothed_normals, double reliable_cosine)
+{
+  std::vector<char> agree(m.number_of_vertices(), 0);
+  for(std::size_t i = 0; i < agree.size(); ++i)
+    agree[i] = (m.valence(i) > 0 && normals[i].dot(smoothed_normals[i]) >= reliable_cosine) ? 1 : 0;
+  return agree;
+}
+
+template <typename Solver>
+Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, double reliable_cosine,
+                                            int erosion_rings, const std::vector<char>* forced_unreliable,
+                                            Solver& solver, const std::vector<Vec3>* precomputed_smoothed = nullptr,
+                                            const Sparse* bilaplacian = nullptr)
+{
+  Normal_smoothing_output out;
+  const std::size_t n = m.number_of_vertices();
+  const std::vector<Vec3> normals = vertex_normals(m, m.points);
+  std::vector<Vec3> smoothed_normals;
+  Sparse A;
+  if(precomputed_smoothed != nullptr && bilaplacian != nullptr)
+  {
+    smoothed_normals = *precomputed_smoothed;
+    A = *bilaplacian;
+  }
+  else
+  {
+    out.status = smoothed_surface_normals(m, scale, solver, smoothed_normals, &A);
+    if(!out.status.success)
+      return out;
+  }
+
+  std::vector<char> reliable = normals_agreeing(m, normals, smoothed_normals, reliable_cosine);
   if(forced_unreliable != nullptr)
     for(std::size_t i = 0; i < n; ++i)
       if((*forced_unreliable)[i])
@@ -114,7 +146,7 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
     out.status.reason = "no reliable normals anchor part of the surface (the whole region looks like relief)";
     return out;
   }
-  out.status = solve_pinned(A - D, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), reliable, N, solver);
+  out.status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), reliable, N, solver);
   if(!out.status.success)
     return out;
   out.normals.resize(n);
@@ -181,7 +213,7 @@ Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>
   if(std::find(fixed.begin(), fixed.end(), 1) == fixed.end() || !every_free_component_is_anchored(m, pinned))
   {
     status.success = false;
-    status.reason = "no fixed vertex anchors the base surface (a closed mesh needs a region of interest)";
+    status.reason = "nothing anchors the base surface on a closed part: it has neither a boundary nor a coherent patch of reliable normals (give a region of interest)";
     return status;
   }
   std::vector<Eigen::Matrix3d> rotation(m.faces.size(), Eigen::Matrix3d::Identity());
@@ -196,6 +228,76 @@ Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>
   base = m.points;
   return integrate_edge_vectors(m, [&](std::size_t f, const Vec3& e) { return Vec3(rotation[f] * e); }, pinned,
                                 base, solver);
+}
+
+/// Eq. (1) with one weight for every vertex: the positions filtered with their
+/// cut-off at wavelength `scale` (see smooth_normals_core()), the border fixed.
+/// Detail narrower than `scale` (texture, scan noise) is removed; shapes wider
+/// than it are kept.
+template <typename Solver>
+Solve_status low_pass_positions(const Mesh_arrays& m, double scale, std::vector<Vec3>& filtered, Solver& solver,
+                                const Sparse& bilaplacian)
+{
+  const std::size_t n = m.number_of_vertices();
+  const double alpha = std::pow(pi * m.mean_edge_length / scale, 4);
+  std::vector<char> pinned(n, 0);
+  std::vector<Eigen::Triplet<double> > diag;
+  Eigen::MatrixXd X = to_matrix(m.points), B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    pinned[i] = m.on_border[i] || m.valence(i) == 0;
+    diag.emplace_back(int(i), int(i), alpha);
+    B.row(Eigen::Index(i)) = alpha * X.row(Eigen::Index(i));
+  }
+  Sparse D(static_cast<int>(n), static_cast<int>(n));
+  D.setFromTriplets(diag.begin(), diag.end());
+  const Solve_status status = solve_pinned(Sparse(bilaplacian + D), B, pinned, X, solver);
+  if(status.success)
+    filtered = to_points(X);
+  return status;
+}
+
+/// Where the base is anchored: the border of every connected part that has one;
+/// on a closed part, its largest connected patch of reliable normals. That
+/// patch is the background: it surrounds the reliefs and joins up around them,
+/// while reliable patches inside a relief are its flat tops, cut off by slopes.
+inline std::vector<char> base_anchors(const Mesh_arrays& m, const std::vector<char>& reliable, bool* closed_part = nullptr)
+{
+  const std::size_t n = m.number_of_vertices();
+  std::vector<char> all(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    all[i] = m.valence(i) > 0;
+  int parts = 0;
+  const std::vector<int> part = connected_components(m, all, &parts);
+  std::vector<char> part_has_border(std::size_t(parts) + 1, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    if(m.on_border[i])
+      part_has_border[std::size_t(part[i])] = 1;
+  std::vector<char> anchors = m.on_border;
+  if(closed_part != nullptr)
+    *closed_part = false;
+  if(std::find(part_has_border.begin() + 1, part_has_border.end(), 0) == part_has_border.end())
+    return anchors;
+  if(closed_part != nullptr)
+    *closed_part = true;
+  const std::vector<int> patch = connected_components(m, reliable);
+  // components are numbered by decreasing size: the first seen in a part is its largest
+  std::vector<int> best(std::size_t(parts) + 1, 0);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const std::size_t p = std::size_t(part[i]);
+    if(part_has_border[p] || patch[i] == 0 || m.valence(i) == 0)
+      continue;
+    if(best[p] == 0 || patch[i] < best[p])
+      best[p] = patch[i];
+  }
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const std::size_t p = std::size_t(part[i]);
+    if(!part_has_border[p] && patch[i] != 0 && patch[i] == best[p])
+      anchors[i] = 1;
+  }
+  return anchors;
 }
 
 /// Replaces the base inside `region` by a surface that continues the base
@@ -214,14 +316,21 @@ Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>
 /// a little inside a relief's foot only lifts the base by the foot's height
 /// there, while pinned tilted normals would bend the whole fill. The extraction
 /// grows its region with this variant and makes the final base with the other.
+/// With `data_weight` > 0 (positions only), the vertices outside the region
+/// are not pinned but drawn to `base` with that weight, as in eq. (1): the fill
+/// then also smooths the background, which is what a textured or noisy one
+/// needs (pinned, every bump of the texture at the region's rim would bend the
+/// fill). `fixed`, when given, replaces the border as the set that never moves.
 template <typename Solver>
 Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& region, std::vector<Vec3>& base,
-                            Solver& solver, bool fill_positions = false, const Sparse* bilaplacian = nullptr)
+                            Solver& solver, bool fill_positions = false, const Sparse* bilaplacian = nullptr,
+                            double data_weight = 0., const std::vector<char>* fixed = nullptr)
 {
   const std::size_t n = m.number_of_vertices();
+  const std::vector<char>& never_moves = fixed != nullptr ? *fixed : m.on_border;
   std::vector<char> pinned(n, 1);
   for(std::size_t i = 0; i < n; ++i)
-    if(region[i] && !m.on_border[i] && m.valence(i) > 0)
+    if(region[i] && !never_moves[i] && m.valence(i) > 0)
       pinned[i] = 0;
   Solve_status status;
   if(!every_free_component_is_anchored(m, pinned))
@@ -241,7 +350,23 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   if(fill_positions)
   {
     Eigen::MatrixXd X = to_matrix(base);
-    status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, X, solver);
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
+    if(data_weight > 0.)
+    {
+      std::vector<Eigen::Triplet<double> > diag;
+      for(std::size_t i = 0; i < n; ++i)
+        if(pinned[i] && !never_moves[i] && m.valence(i) > 0)
+        {
+          pinned[i] = 0;
+          diag.emplace_back(int(i), int(i), data_weight);
+          B.row(Eigen::Index(i)) = data_weight * X.row(Eigen::Index(i));
+        }
+      Sparse D(static_cast<int>(n), static_cast<int>(n));
+      D.setFromTriplets(diag.begin(), diag.end());
+      status = solve_pinned(Sparse(A + D), B, pinned, X, solver);
+    }
+    else
+      status = solve_pinned(A, B, pinned, X, solver);
     if(status.success)
       base = to_points(X);
     return status;
@@ -384,6 +509,7 @@ inline Segmentation_output segment_core(const std::vector<double>& h, const std:
 
 struct Extraction_options
 {
+  double detail_scale = -1.;            // < 0: automatic, 0: none
   double smoothing_scale = 0.;          // <= 0: automatic
   double reliable_normal_cosine = 0.99; // the paper's fixed threshold
   int reliable_erosion_rings = 2;
@@ -395,8 +521,8 @@ struct Extraction_options
 
 struct Stage_times
 {
-  double smooth_normals = 0., reconstruct_base = 0., compute_heights = 0., segment = 0., refine = 0.;
-  double total() const { return smooth_normals + reconstruct_base + compute_heights + segment + refine; }
+  double remove_detail = 0., smooth_normals = 0., reconstruct_base = 0., compute_heights = 0., segment = 0., refine = 0.;
+  double total() const { return remove_detail + smooth_normals + reconstruct_base + compute_heights + segment + refine; }
 };
 
 struct Extraction_output
@@ -408,6 +534,12 @@ struct Extraction_output
   std::vector<double> heights;
   Segmentation_output segmentation;
   int refinement_rounds = 0;
+  double detail_scale = 0.;         // wavelength of the detail removed before the base was sought; 0: none
+  bool anchored_on_reliable = false; // a closed part was anchored on its background patch
+  std::vector<int> components;      // 1, 2, ... per separate relief (largest first), 0 background
+  int number_of_components = 0;
+  double band_sigma = 0.;           // spread of the background heights measured around the relief
+  std::vector<std::string> warnings; // reasons for low confidence
   Stage_times times;
 };
 

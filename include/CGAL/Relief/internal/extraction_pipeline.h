@@ -11,6 +11,8 @@
 #include <CGAL/Relief/internal/extraction_core.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 
 namespace CGAL {
@@ -35,23 +37,158 @@ private:
 
 using Progress = std::function<void(const std::string&)>;
 
+/// Fine detail (a texture, scan noise) makes every normal disagree with the
+/// smoothed surface, so that the reliable set shrinks to scattered points that
+/// the erosion removes. The positions are low-passed at 0, 2h, 4h, 8h, 16h (h
+/// the mean edge length, never beyond a quarter of the smoothing scale); the
+/// eroded reliable set grows with the scale until the detail is gone, then
+/// stays (the relief, much wider, keeps its slopes). The chosen scale is the
+/// smallest that keeps 80% of the largest eroded reliable set: as little
+/// low-pass as the data allow. `filtered` receives the positions at that scale.
+///
+/// The smoothed normals are those of each low-passed surface: eq. (1)'s weights
+/// fall where the normals vary, so on the raw textured surface they would fall
+/// everywhere and flatten a curved base with the texture.
 template <typename Solver>
-Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& opt, Solver& solver,
+Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options& opt,
+                                 const std::vector<Vec3>& input_smoothed_normals, const Sparse& bilaplacian,
+                                 Solver& solver, double& scale, std::vector<Vec3>& filtered,
+                                 std::vector<Vec3>& smoothed_normals)
+{
+  const double h = m.mean_edge_length;
+  const double largest = 0.25 * effective_smoothing_scale(m, opt.smoothing_scale);
+  Solve_status status;
+  std::vector<double> scales;
+  std::vector<std::vector<Vec3> > positions, smoothed;
+  std::vector<std::ptrdiff_t> kept;
+  for(double candidate : {0., 2. * h, 4. * h, 8. * h, 16. * h})
+  {
+    if(candidate > largest)
+      break;
+    std::vector<Vec3> points = m.points, normals = input_smoothed_normals;
+    if(candidate > 0.)
+    {
+      status = low_pass_positions(m, candidate, points, solver, bilaplacian);
+      if(!status.success)
+        return status;
+      Mesh_arrays low = m;
+      low.points = points;
+      status = smoothed_surface_normals(low, effective_smoothing_scale(m, opt.smoothing_scale), solver, normals);
+      if(!status.success)
+        return status;
+    }
+    const std::vector<char> agree = normals_agreeing(m, vertex_normals(m, points), normals, opt.reliable_normal_cosine);
+    const std::vector<char> eroded = dilate(m, agree, opt.reliable_erosion_rings, false);
+    scales.push_back(candidate);
+    kept.push_back(std::count(eroded.begin(), eroded.end(), 1));
+    positions.push_back(std::move(points));
+    smoothed.push_back(std::move(normals));
+  }
+  const std::ptrdiff_t best = *std::max_element(kept.begin(), kept.end());
+  std::size_t k = 0;
+  while(5 * kept[k] < 4 * best)
+    ++k;
+  scale = scales[k];
+  filtered.swap(positions[k]);
+  smoothed_normals.swap(smoothed[k]);
+  return status;
+}
+
+/// A relief must stand clear of its background. The mixture's relief mean must
+/// lie 4 background deviations above the background mean (when it does not,
+/// the two components split one background distribution: texture, noise or the
+/// fill's own error), and each connected relief region must reach higher than
+/// the background can: the largest of n Gaussian samples is about
+/// sigma sqrt(2 ln n), and a region's top must be 2 deviations above that.
+/// Insignificant regions go back to the background.
+inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<double>& heights, Segmentation_output& seg)
+{
+  const Mixture_fit& f = seg.mixture;
+  // below sqrt(machine epsilon) of the size, heights are the solvers' rounding
+  const double sigma = std::max(f.sigma[0], 1e-8 * bounding_box_diagonal(m.points));
+  const std::size_t n = heights.size();
+  std::size_t active = 0;
+  for(std::size_t i = 0; i < n; ++i)
+    active += m.valence(i) > 0;
+  const bool separated = f.has_relief_component && f.mean[1] >= f.mean[0] + 4. * sigma;
+  const double top_level = f.mean[0] + (std::sqrt(2. * std::log(double(std::max<std::size_t>(active, 2)))) + 2.) * sigma;
+  int count = 0;
+  const std::vector<int> c = connected_components(m, seg.relief, &count);
+  std::vector<double> top(std::size_t(count) + 1, -std::numeric_limits<double>::max());
+  for(std::size_t i = 0; i < n; ++i)
+    if(c[i] > 0)
+      top[std::size_t(c[i])] = std::max(top[std::size_t(c[i])], seg.orientation * heights[i]);
+  seg.number_of_relief = 0;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(c[i] > 0 && (!separated || top[std::size_t(c[i])] < top_level))
+      seg.relief[i] = 0;
+    seg.number_of_relief += seg.relief[i] != 0;
+  }
+  if(seg.number_of_relief == 0)
+    seg.threshold = seg.orientation * std::numeric_limits<double>::infinity();
+}
+
+template <typename Solver>
+Extraction_output extract_core(const Mesh_arrays& input, const Extraction_options& opt, Solver& solver,
                                const Progress& progress = Progress())
 {
   Extraction_output out;
-  const std::size_t n = m.number_of_vertices();
+  const std::size_t n = input.number_of_vertices();
   auto say = [&](const std::string& s) { if(progress) progress(s); };
   std::vector<char> active(n, 0);
   for(std::size_t i = 0; i < n; ++i)
-    active[i] = m.valence(i) > 0;
+    active[i] = input.valence(i) > 0;
 
   Stopwatch clock;
+  // L^T L depends on the connectivity only: built once for every system below
+  const Sparse L = uniform_laplacian(input);
+  const Sparse bilaplacian = Sparse(L.transpose()) * L;
+  const double smoothing_scale = effective_smoothing_scale(input, opt.smoothing_scale);
   say("smoothing normals");
-  Normal_smoothing_output ns = smooth_normals_core(m, effective_smoothing_scale(m, opt.smoothing_scale),
-                                                   opt.reliable_normal_cosine, opt.reliable_erosion_rings,
-                                                   nullptr, solver);
+  std::vector<Vec3> smoothed_normals;
+  out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals);
+  if(!out.status.success)
+    return out;
   out.times.smooth_normals = clock.lap();
+
+  // The base and the labels are sought on the surface without its fine detail;
+  // the heights are measured on the input.
+  Mesh_arrays without_detail;
+  if(opt.detail_scale != 0.)
+  {
+    say("measuring fine detail");
+    std::vector<Vec3> filtered;
+    if(opt.detail_scale < 0.)
+    {
+      const std::vector<Vec3> input_smoothed = smoothed_normals;
+      out.status = choose_detail_scale(input, opt, input_smoothed, bilaplacian, solver, out.detail_scale, filtered,
+                                       smoothed_normals);
+    }
+    else
+    {
+      out.detail_scale = opt.detail_scale;
+      out.status = low_pass_positions(input, opt.detail_scale, filtered, solver, bilaplacian);
+    }
+    if(!out.status.success)
+      return out;
+    if(out.detail_scale > 0.)
+    {
+      without_detail = input;
+      without_detail.points.swap(filtered);
+      if(opt.detail_scale > 0.)
+        out.status = smoothed_surface_normals(without_detail, smoothing_scale, solver, smoothed_normals);
+      if(!out.status.success)
+        return out;
+    }
+  }
+  const Mesh_arrays& m = out.detail_scale > 0. ? without_detail : input;
+  out.times.remove_detail = clock.lap();
+
+  Normal_smoothing_output ns = smooth_normals_core(m, smoothing_scale, opt.reliable_normal_cosine,
+                                                   opt.reliable_erosion_rings, nullptr, solver, &smoothed_normals,
+                                                   &bilaplacian);
+  out.times.smooth_normals += clock.lap();
   if(!ns.status.success)
   {
     out.status = ns.status;
@@ -59,9 +196,12 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
   }
   out.normals = ns.normals;
   out.reliable = ns.reliable;
+  if(std::getenv("RELIEF_DEBUG"))
+    std::fprintf(stderr, "reliable %zu of %zu\n", ns.number_of_reliable, n);
 
   say("reconstructing the base surface");
-  out.status = reconstruct_base_core(m, ns.normals, m.on_border, out.base, solver);
+  out.status = reconstruct_base_core(m, ns.normals, base_anchors(m, ns.reliable, &out.anchored_on_reliable), out.base,
+                                     solver);
   out.times.reconstruct_base = clock.lap();
   if(!out.status.success)
     return out;
@@ -72,6 +212,18 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
   say("segmenting");
   out.segmentation = segment_core(out.heights, active, opt.orientation, opt.height_threshold);
   out.times.segment = clock.lap();
+  // Nothing stands out of the first heights: there is no relief to refill under.
+  if(!out.segmentation.user_threshold)
+  {
+    keep_significant_relief(m, out.heights, out.segmentation);
+    if(out.segmentation.number_of_relief == 0)
+    {
+      if(&m != &input)
+        out.heights = heights_core(input, out.base);
+      out.components.assign(n, 0);
+      return out;
+    }
+  }
 
   // Refinement: the base under a known relief is the fill of the surrounding
   // background, so refill it under the detected relief, re-measure, and grow the
@@ -85,20 +237,22 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
   // Rounds fill positions while the region grows; once it is stable (or the
   // rounds are spent), one last round fills normals for the final base.
   bool final_round = false;
-  const Sparse L = uniform_laplacian(m);
-  const Sparse bilaplacian = Sparse(L.transpose()) * L;
+  // Over a textured or noisy background the fill smooths the data around the
+  // region at the detail scale instead of interpolating it.
+  const bool smooth_fill = out.detail_scale > 0.;
+  const double data_weight = smooth_fill ? std::pow(pi * input.mean_edge_length / out.detail_scale, 4) : 0.;
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
     if(round + 1 >= opt.refinement_iterations)
       final_round = true;
-    std::vector<Vec3> base = m.points;
-    Solve_status s = fill_base_core(m, region, base, solver, !final_round, &bilaplacian);
+    std::vector<Vec3> base = input.points;
+    Solve_status s = fill_base_core(input, region, base, solver, !final_round || smooth_fill, &bilaplacian, data_weight);
     if(!s.success)
     {
       out.status = s;
       break;
     }
-    std::vector<double> h = heights_core(m, base);
+    std::vector<double> h = heights_core(input, base);
     // Outside the region the base is the input itself and every height is zero:
     // those vertices say nothing about the background's spread. The outer rings
     // of the region were background when it was grown; the heights there that
@@ -122,6 +276,7 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
     out.base.swap(base);
     out.heights.swap(h);
     out.segmentation = seg;
+    out.band_sigma = band_sigma;
     out.refinement_rounds = round + 1;
 
     // The region's rim must lie on background: where the base there is off the
@@ -161,8 +316,71 @@ Extraction_output extract_core(const Mesh_arrays& m, const Extraction_options& o
     if(!changed)
       final_round = true;
   }
+  if(out.status.success)
+  {
+    if(out.refinement_rounds == 0 && &m != &input)
+      out.heights = heights_core(input, out.base);
+    if(!out.segmentation.user_threshold)
+      keep_significant_relief(input, out.heights, out.segmentation);
+    if(std::getenv("RELIEF_DEBUG"))
+    {
+      std::fprintf(stderr, "detail %g (h %g) band %g threshold %g mix bg %g/%g relief %g/%g w %g\n", out.detail_scale,
+                   input.mean_edge_length, out.band_sigma, out.segmentation.threshold, out.segmentation.mixture.mean[0],
+                   out.segmentation.mixture.sigma[0], out.segmentation.mixture.mean[1], out.segmentation.mixture.sigma[1],
+                   out.segmentation.mixture.weight[1]);
+      int nc = 0;
+      std::vector<int> cc = connected_components(input, out.segmentation.relief, &nc);
+      std::vector<double> mx(nc + 1, 0.);
+      std::vector<int> cnt(nc + 1, 0);
+      for(std::size_t i = 0; i < n; ++i) { mx[cc[i]] = std::max(mx[cc[i]], std::abs(out.heights[i])); cnt[cc[i]]++; }
+      for(int c = 1; c <= nc && c < 12; ++c) std::fprintf(stderr, "  comp %d: %d vertices max %g\n", c, cnt[c], mx[c]);
+    }
+    out.components = connected_components(input, out.segmentation.relief, &out.number_of_components);
+  }
   out.times.refine = clock.lap();
   return out;
+}
+
+struct Component_summary
+{
+  int id = 0;
+  std::size_t vertices = 0;
+  double area = 0.;       // a third of the area of every face around each vertex
+  double max_height = 0.; // largest |height|
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  bool touches_boundary = false; // a vertex next to the mesh (or region) boundary
+};
+
+inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m, const std::vector<double>& heights,
+                                                           const std::vector<int>& components, int count)
+{
+  std::vector<Component_summary> s(components.size() == m.number_of_vertices() ? std::size_t(std::max(count, 0)) : 0);
+  if(s.empty())
+    return s;
+  for(std::size_t k = 0; k < s.size(); ++k)
+    s[k].id = int(k) + 1;
+  for(const auto& f : m.faces)
+  {
+    const double third = face_normal(m, m.points, std::size_t(&f - m.faces.data())).norm() / 6.;
+    for(std::size_t v : f)
+      if(components[v] > 0)
+        s[std::size_t(components[v] - 1)].area += third;
+  }
+  for(std::size_t i = 0; i < components.size(); ++i)
+  {
+    if(components[i] <= 0)
+      continue;
+    Component_summary& c = s[std::size_t(components[i] - 1)];
+    ++c.vertices;
+    c.max_height = std::max(c.max_height, std::abs(heights[i]));
+    c.lo = c.lo.cwiseMin(m.points[i]);
+    c.hi = c.hi.cwiseMax(m.points[i]);
+    bool near_border = m.on_border[i] != 0;
+    for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1] && !near_border; ++k)
+      near_border = m.on_border[m.ring[k]] != 0;
+    c.touches_boundary = c.touches_boundary || near_border;
+  }
+  return s;
 }
 
 } // namespace internal

@@ -215,6 +215,80 @@ inline double bounding_box_diagonal(const std::vector<Vec3>& pts)
   return (hi - lo).norm();
 }
 
+/// The arrays of the part of `m` made of the faces whose three vertices are in
+/// `region`; the other vertices stay, isolated (valence 0), so that indices do
+/// not change. An edge of a single kept face is on the border.
+inline Mesh_arrays restrict_to_region(const Mesh_arrays& m, const std::vector<char>& region)
+{
+  Mesh_arrays r;
+  r.points = m.points;
+  for(const auto& f : m.faces)
+    if(region[f[0]] && region[f[1]] && region[f[2]])
+      r.faces.push_back(f);
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  edges.reserve(3 * r.faces.size());
+  for(const auto& f : r.faces)
+    for(int k = 0; k < 3; ++k)
+      edges.emplace_back(std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3]));
+  std::sort(edges.begin(), edges.end());
+  r.on_border.assign(m.points.size(), 0);
+  for(std::size_t k = 0; k < edges.size();)
+  {
+    std::size_t e = k;
+    while(e < edges.size() && edges[e] == edges[k])
+      ++e;
+    if(e - k == 1)
+      r.on_border[edges[k].first] = r.on_border[edges[k].second] = 1;
+    k = e;
+  }
+  build_rings(r);
+  return r;
+}
+
+/// Connected components of the vertices in `set` along mesh edges: 0 outside
+/// the set, then 1, 2, ... by decreasing vertex count (ties by first vertex).
+inline std::vector<int> connected_components(const Mesh_arrays& m, const std::vector<char>& set, int* count = nullptr)
+{
+  const std::size_t n = m.number_of_vertices();
+  std::vector<int> id(n, 0);
+  std::vector<std::size_t> sizes, stack;
+  for(std::size_t s = 0; s < n; ++s)
+  {
+    if(!set[s] || id[s] != 0)
+      continue;
+    const int c = int(sizes.size()) + 1;
+    std::size_t size = 0;
+    stack.assign(1, s);
+    id[s] = c;
+    while(!stack.empty())
+    {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      ++size;
+      for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+        if(set[m.ring[k]] && id[m.ring[k]] == 0)
+        {
+          id[m.ring[k]] = c;
+          stack.push_back(m.ring[k]);
+        }
+    }
+    sizes.push_back(size);
+  }
+  std::vector<int> order(sizes.size());
+  for(std::size_t k = 0; k < order.size(); ++k)
+    order[k] = int(k);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return sizes[std::size_t(a)] > sizes[std::size_t(b)]; });
+  std::vector<int> rank(sizes.size());
+  for(std::size_t k = 0; k < order.size(); ++k)
+    rank[std::size_t(order[k])] = int(k) + 1;
+  for(int& c : id)
+    if(c != 0)
+      c = rank[std::size_t(c - 1)];
+  if(count != nullptr)
+    *count = int(sizes.size());
+  return id;
+}
+
 } // namespace internal
 } // namespace Relief
 } // namespace CGAL
