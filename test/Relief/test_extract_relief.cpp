@@ -208,14 +208,153 @@ TEST(ExtractRelief, WorksOnPolyhedron3)
   EXPECT_EQ(differ, 0u);
 }
 
-TEST(ExtractRelief, ReportsAClosedMeshInsteadOfFailingSilently)
+TEST(ExtractRelief, ClosedMeshWithoutReliefIsAnchoredOnItsBackground)
 {
   Mesh sphere;
   CGAL::make_icosahedron(sphere, RS::Point(0, 0, 0), 1.);
   const auto r = CGAL::Relief::extract_relief(sphere);
-  EXPECT_FALSE(r.success);
-  EXPECT_FALSE(r.message.empty());
-  EXPECT_TRUE(r.heights.empty());
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(r.anchored_on_background_patch);
+  EXPECT_EQ(r.number_of_relief_vertices, 0u);
+  EXPECT_TRUE(r.components.empty());
+}
+
+// The cases of the scan suite (see benchmark/Relief/evaluate_extraction.cpp)
+// at 10,000 vertices, with the bars of the issue on real scans.
+RS::Case scan_case(RS::Base base, RS::Shape shape, double texture, bool random, double noise, bool lowered = false)
+{
+  RS::Case c;
+  c.base = base;
+  c.shape = shape;
+  c.texture = texture;
+  c.random_texture = random;
+  c.noise = noise;
+  c.lowered = lowered;
+  c.resolution = 100;
+  c.seed = unsigned(std::hash<std::string>()(c.label()) % 100000u);
+  return c;
+}
+
+struct Scan_quality
+{
+  double iou, base_error;
+  RS::Component_match components;
+  CGAL::Relief::Extraction_result<Mesh> result;
+};
+
+Scan_quality run_scan_case(const RS::Case& c)
+{
+  const RS::Ground_truth g = RS::generate(c);
+  Scan_quality q;
+  q.result = CGAL::Relief::extract_relief(g.mesh);
+  EXPECT_TRUE(q.result.success) << q.result.message;
+  if(!q.result.success)
+    return q;
+  q.iou = RS::label_iou(q.result.is_relief, g.label);
+  q.base_error = RS::base_rms_error(g.base, q.result.base_points, g.label) / c.relief_height;
+  q.components = RS::match_components(q.result.component_ids, g.component, g.label, g.number_of_components);
+  return q;
+}
+
+TEST(ScanInput, TexturedBackgroundStaysBackground)
+{
+  for(const RS::Case& c : {scan_case(RS::Base::plane, RS::Shape::disc, 0.15, false, 0.),
+                           scan_case(RS::Base::saddle, RS::Shape::ring, 0.15, true, 0., true),
+                           scan_case(RS::Base::cylinder, RS::Shape::strokes, 0.15, false, 0.)})
+  {
+    const Scan_quality q = run_scan_case(c);
+    EXPECT_GE(q.iou, 0.95) << c.label();
+    EXPECT_LE(q.base_error, 0.05) << c.label();
+    EXPECT_GT(q.result.detail_scale, 0.) << c.label();
+    EXPECT_EQ(q.components.spurious, 0) << c.label();
+  }
+}
+
+TEST(ScanInput, NoisyPositions)
+{
+  for(const RS::Case& c : {scan_case(RS::Base::plane, RS::Shape::strokes, 0., false, 0.03),
+                           scan_case(RS::Base::sphere, RS::Shape::disc, 0., false, 0.03)})
+  {
+    const Scan_quality q = run_scan_case(c);
+    EXPECT_GE(q.iou, 0.95) << c.label();
+    EXPECT_LE(q.base_error, 0.05) << c.label();
+    EXPECT_EQ(q.components.spurious, 0) << c.label();
+  }
+}
+
+TEST(ScanInput, SeveralReliefsGetOneComponentEach)
+{
+  const Scan_quality q = run_scan_case(scan_case(RS::Base::cylinder, RS::Shape::several, 0., false, 0.));
+  EXPECT_EQ(q.components.found, 4);
+  EXPECT_EQ(q.components.spurious, 0);
+  ASSERT_EQ(q.result.components.size(), 4u);
+  std::size_t labelled = 0;
+  for(std::size_t k = 0; k < q.result.components.size(); ++k)
+  {
+    const auto& c = q.result.components[k];
+    EXPECT_EQ(c.id, int(k) + 1);
+    if(k > 0)
+      EXPECT_LE(c.number_of_vertices, q.result.components[k - 1].number_of_vertices);
+    EXPECT_GT(c.area, 0.);
+    EXPECT_NEAR(c.max_height, 0.08, 0.08 * 0.35); // the dome is 0.7 high, the others 1
+    EXPECT_FALSE(c.touches_boundary);
+    labelled += c.number_of_vertices;
+  }
+  EXPECT_EQ(labelled, q.result.number_of_relief_vertices);
+  for(std::size_t i = 0; i < q.result.is_relief.size(); ++i)
+    EXPECT_EQ(q.result.is_relief[i], q.result.component_ids[i] > 0);
+}
+
+TEST(ScanInput, ClosedSphereWithSixReliefsNeedsNoOption)
+{
+  const Scan_quality q = run_scan_case(scan_case(RS::Base::closed_sphere, RS::Shape::several, 0., false, 0.));
+  EXPECT_TRUE(q.result.anchored_on_background_patch);
+  EXPECT_EQ(q.components.found, 6);
+  EXPECT_EQ(q.components.spurious, 0);
+  EXPECT_GE(q.iou, 0.97);
+  EXPECT_LE(q.base_error, 0.05); // measured 4.5%: above the foundation's 3%, see the manual
+}
+
+TEST(ScanInput, NoReliefIsAValidAnswer)
+{
+  for(const RS::Case& c : {scan_case(RS::Base::plane, RS::Shape::none, 0., false, 0.),
+                           scan_case(RS::Base::plane, RS::Shape::none, 0., false, 0.03),
+                           scan_case(RS::Base::saddle, RS::Shape::none, 0.15, true, 0.),
+                           scan_case(RS::Base::closed_sphere, RS::Shape::none, 0., false, 0.)})
+  {
+    const Scan_quality q = run_scan_case(c);
+    EXPECT_EQ(q.result.number_of_relief_vertices, 0u) << c.label();
+    EXPECT_TRUE(q.result.components.empty()) << c.label();
+    EXPECT_FALSE(std::isfinite(q.result.threshold)) << c.label();
+  }
+}
+
+TEST(ScanInput, RegionOfInterestLimitsTheWork)
+{
+  const RS::Ground_truth g = RS::generate(scan_case(RS::Base::closed_sphere, RS::Shape::several, 0., false, 0.));
+  // a cap around the +z disc (angular radius 0.55 with its slope), well inside the others
+  Mesh mesh = g.mesh;
+  auto in_roi = mesh.add_property_map<V, bool>("v:roi", false).first;
+  for(V v : mesh.vertices())
+    in_roi[v] = mesh.point(v).z() > std::cos(0.9);
+  const auto r = CGAL::Relief::extract_relief(mesh, RP::region_of_interest_map(in_roi));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_FALSE(r.anchored_on_background_patch);
+  ASSERT_EQ(r.components.size(), 1u);
+  std::vector<int> truth(g.label.size(), 0);
+  for(V v : mesh.vertices())
+  {
+    if(!in_roi[v])
+    {
+      EXPECT_FALSE(r.is_relief[v]);
+      EXPECT_EQ(r.heights[v], 0.);
+      EXPECT_EQ(r.base_points[v], mesh.point(v));
+    }
+    else
+      truth[v] = g.label[v];
+  }
+  // measured 0.89: a cap of 100 degrees is far from a height field over its base
+  EXPECT_GE(RS::label_iou(r.is_relief, truth), 0.85);
 }
 
 TEST(ExtractRelief, ReportsNonFiniteInput)

@@ -236,13 +236,54 @@ TEST_F(Tool, BadInputsExitWithCode2AndNoOutput)
   }
 }
 
-TEST_F(Tool, ClosedMeshIsReportedAsAlgorithmFailure)
+TEST_F(Tool, ClosedMeshIsAnchoredOnItsBackground)
 {
   std::ofstream(p("tetra.off")) << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
-  const Outcome r = run("extract " + p("tetra.off") + " --labels " + p("l.txt"));
-  EXPECT_EQ(r.code, 3) << r.err;
-  EXPECT_NE(r.err.find("anchor"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(p("l.txt")));
+  const Outcome r = run("extract " + p("tetra.off") + " --labels " + p("l.txt") + " --report " + p("r.json"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(lines(p("l.txt")), std::vector<std::string>(4, "0"));
+  const std::string report = slurp(p("r.json"));
+  EXPECT_NE(report.find("\"anchoring\": \"background patch\""), std::string::npos) << report;
+  EXPECT_NE(report.find("\"relief_found\": false"), std::string::npos) << report;
+}
+
+TEST_F(Tool, ComponentsAndRegionOfInterest)
+{
+  const std::string mesh = generate("--shape several", "several.off");
+  Outcome r = run("extract " + mesh + " --components " + p("c.txt") + " --labels " + p("l.txt") + " --report " +
+                  p("r.json") + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::vector<std::string> ids = lines(p("c.txt")), labels = lines(p("l.txt"));
+  ASSERT_EQ(ids.size(), labels.size());
+  int largest = 0;
+  for(std::size_t i = 0; i < ids.size(); ++i)
+  {
+    const int c = std::stoi(ids[i]);
+    largest = std::max(largest, c);
+    EXPECT_EQ(c > 0, labels[i] == "1") << i;
+  }
+  EXPECT_EQ(largest, 4);
+  const std::string report = slurp(p("r.json"));
+  for(const char* key : {"\"components\": [", "\"area\": ", "\"max_height\": ", "\"bbox\": [", "\"confidence\": \"high\""})
+    EXPECT_NE(report.find(key), std::string::npos) << key << " in " << report;
+
+  // only the faces in a sphere around the disc (centre (-0.5, -0.45), radius 0.33)
+  r = run("extract " + mesh + " --roi-sphere -0.5 -0.45 0 0.5 --components " + p("c2.txt") + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  int largest_in_roi = 0;
+  for(const std::string& l : lines(p("c2.txt")))
+    largest_in_roi = std::max(largest_in_roi, std::stoi(l));
+  EXPECT_EQ(largest_in_roi, 1);
+
+  std::ofstream(p("roi.txt")) << "0 1 2\n999999\n";
+  r = run("extract " + mesh + " --roi-vertices " + p("roi.txt") + " --labels " + p("l3.txt"));
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("999999"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(p("l3.txt")));
+  r = run("extract " + mesh + " --roi-vertices " + p("roi.txt") + " --roi-sphere 0 0 0 1");
+  EXPECT_EQ(r.code, 1) << r.err;
+  r = run("extract " + mesh + " --roi-sphere 0 0 0");
+  EXPECT_EQ(r.code, 1) << r.err;
 }
 
 TEST_F(Tool, ReadsEveryFormat)

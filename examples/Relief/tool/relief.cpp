@@ -49,7 +49,9 @@ const char* extract_help =
   "\n"
   "Finds the smooth base surface under the relief of INPUT (OFF, OBJ, PLY or STL),\n"
   "the signed height of every vertex over it, and which vertices are relief.\n"
-  "The relief must not reach the mesh boundary, which anchors the base surface.\n"
+  "The mesh boundary anchors the base surface; a closed mesh is anchored on its\n"
+  "largest patch of background (or give a region of interest). Fine texture and\n"
+  "scan noise are recognised and kept in the background.\n"
   "Per-vertex outputs follow the vertex order of INPUT (for STL, identical facet\n"
   "corners are welded in order of first appearance).\n"
   "\n"
@@ -60,10 +62,17 @@ const char* extract_help =
   "  --heights H.txt     one signed height per input vertex, in input units\n"
   "  --labels L.txt      one label per input vertex: 1 relief, 0 background\n"
   "  --relief-mesh R.off the faces whose three vertices are relief, with their vertices\n"
+  "  --components C.txt  one relief component id per input vertex: 1, 2, ... by\n"
+  "                      decreasing size, 0 background\n"
+  "  --roi-sphere X Y Z R  process only the faces whose vertices lie within distance R\n"
+  "                      of (X, Y, Z); the region's boundary anchors the base\n"
+  "  --roi-vertices F    process only the faces whose vertices are listed in F\n"
+  "                      (0-based input vertex indices, separated by white space)\n"
   "  --threshold T       relief is what stands more than T (input units, > 0) above the\n"
   "                      base (below it, for an engraved relief); default: automatic\n"
   "  --orientation O     raised, lowered or auto (default auto)\n"
-  "  --report R.json     counts, threshold, orientation, relief vertices, stage seconds\n"
+  "  --report R.json     counts, threshold, orientation, components (vertices, area,\n"
+  "                      maximum height, bounding box), warnings, confidence, seconds\n"
   "  --quiet             no progress messages (shown on stderr above 100,000 vertices)\n"
   "  -h, --help          this text\n"
   "\n"
@@ -71,7 +80,8 @@ const char* extract_help =
 
 struct Extract_options
 {
-  std::string input, out_ply, base, heights, labels, relief_mesh, report;
+  std::string input, out_ply, base, heights, labels, relief_mesh, report, components, roi_vertices;
+  std::vector<double> roi_sphere; // x, y, z, radius
   double threshold = std::numeric_limits<double>::quiet_NaN();
   CGAL::Relief::Relief_orientation orientation = CGAL::Relief::Relief_orientation::automatic;
   bool quiet = false;
@@ -118,7 +128,8 @@ int run_extract(int argc, char** argv)
   Extract_options o;
   const std::map<std::string, std::string*> file_options = {{"-o", &o.out_ply},          {"--base", &o.base},
                                                             {"--heights", &o.heights},   {"--labels", &o.labels},
-                                                            {"--relief-mesh", &o.relief_mesh}, {"--report", &o.report}};
+                                                            {"--relief-mesh", &o.relief_mesh}, {"--report", &o.report},
+                                                            {"--components", &o.components}};
   for(int i = 0; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -158,6 +169,25 @@ int run_extract(int argc, char** argv)
       else
         return fail(EXIT_USAGE, "--orientation needs raised, lowered or auto, not '" + t + "'");
     }
+    else if(a == "--roi-sphere")
+    {
+      o.roi_sphere.clear();
+      for(int k = 0; k < 4; ++k)
+      {
+        double x;
+        if(i + 1 >= argc || !parse_number(argv[i + 1], x))
+          return fail(EXIT_USAGE, "--roi-sphere needs four numbers: X Y Z R");
+        o.roi_sphere.push_back(x);
+        ++i;
+      }
+      if(!(o.roi_sphere[3] > 0.))
+        return fail(EXIT_USAGE, "--roi-sphere needs a positive radius");
+    }
+    else if(a == "--roi-vertices")
+    {
+      if(!value(o.roi_vertices))
+        return fail(EXIT_USAGE, "--roi-vertices needs a file name");
+    }
     else if(a == "--quiet")
       o.quiet = true;
     else if(!a.empty() && a[0] == '-')
@@ -170,7 +200,10 @@ int run_extract(int argc, char** argv)
   if(o.input.empty())
     return fail(EXIT_USAGE, "extract needs an input mesh (see 'relief extract --help')");
 
-  const std::vector<std::string> outputs = {o.out_ply, o.base, o.heights, o.labels, o.relief_mesh, o.report};
+  if(!o.roi_sphere.empty() && !o.roi_vertices.empty())
+    return fail(EXIT_USAGE, "give --roi-sphere or --roi-vertices, not both");
+  const std::vector<std::string> outputs = {o.out_ply,     o.base,   o.heights,   o.labels,
+                                            o.relief_mesh, o.report, o.components};
   for(std::size_t i = 0; i < outputs.size(); ++i)
   {
     if(outputs[i].empty())
@@ -199,13 +232,44 @@ int run_extract(int argc, char** argv)
   if(!o.quiet && in.triangulated)
     std::cerr << "relief: note: polygonal faces were triangulated\n";
 
+  auto roi = in.mesh.add_property_map<RT::Mesh::Vertex_index, bool>("v:relief_roi", true).first;
+  const bool has_roi = !o.roi_sphere.empty() || !o.roi_vertices.empty();
+  if(!o.roi_sphere.empty())
+  {
+    const RT::Point c(o.roi_sphere[0], o.roi_sphere[1], o.roi_sphere[2]);
+    for(auto v : mesh.vertices())
+      roi[v] = CGAL::squared_distance(mesh.point(v), c) <= o.roi_sphere[3] * o.roi_sphere[3];
+  }
+  if(!o.roi_vertices.empty())
+  {
+    std::ifstream list(o.roi_vertices);
+    if(!list)
+      return fail(EXIT_USAGE, "cannot read the vertex list '" + o.roi_vertices + "'");
+    for(auto v : mesh.vertices())
+      roi[v] = false;
+    std::string word;
+    while(list >> word)
+    {
+      char* end = nullptr;
+      const long long k = std::strtoll(word.c_str(), &end, 10);
+      if(end == word.c_str() || *end != '\0' || k < 0 || std::size_t(k) >= nv)
+        return fail(EXIT_USAGE, "'" + o.roi_vertices + "': '" + word + "' is not a vertex index below " +
+                                  std::to_string(nv));
+      roi[RT::Mesh::Vertex_index(static_cast<RT::Mesh::size_type>(k))] = true;
+    }
+  }
+
   std::function<void(const std::string&)> progress;
   if(verbose)
     progress = [](const std::string& stage) { std::cerr << "relief: " << stage << "...\n"; };
-  const auto result = CGAL::Relief::extract_relief(
-    mesh, RP::height_threshold(o.threshold, RP::relief_orientation(o.orientation, RP::progress_callback(progress))));
+  const auto np = RP::height_threshold(o.threshold, RP::relief_orientation(o.orientation, RP::progress_callback(progress)));
+  const auto result = has_roi ? CGAL::Relief::extract_relief(mesh, RP::region_of_interest_map(roi, np))
+                              : CGAL::Relief::extract_relief(mesh, np);
   if(!result.success)
     return fail(EXIT_ALGORITHM, "extraction failed: " + result.message);
+  if(!o.quiet)
+    for(const std::string& w : result.warnings)
+      std::cerr << "relief: warning: " << w << "\n";
 
   const bool lowered = result.orientation == CGAL::Relief::Relief_orientation::lowered;
   double hmax = 0.;
@@ -224,6 +288,11 @@ int run_extract(int argc, char** argv)
     jobs.emplace_back(o.labels, [&](std::ostream& s) {
       for(bool r : result.is_relief)
         s << (r ? 1 : 0) << '\n';
+    });
+  if(!o.components.empty())
+    jobs.emplace_back(o.components, [&](std::ostream& s) {
+      for(int c : result.component_ids)
+        s << c << '\n';
     });
   auto write_off = [&](std::ostream& s, const std::vector<RT::Point>& pts, bool relief_only) {
     std::vector<long> new_index(nv, -1);
@@ -297,13 +366,33 @@ int run_extract(int argc, char** argv)
       s << "  \"threshold_from_user\": " << (result.threshold_from_user ? "true" : "false") << ",\n"
         << "  \"relief_vertices\": " << result.number_of_relief_vertices << ",\n"
         << "  \"relief_found\": " << (result.number_of_relief_vertices > 0 ? "true" : "false") << ",\n"
+        << "  \"confidence\": \"" << (result.confidence == CGAL::Relief::Extraction_confidence::low ? "low" : "high")
+        << "\",\n"
+        << "  \"warnings\": [";
+      for(std::size_t k = 0; k < result.warnings.size(); ++k)
+        s << (k ? ", " : "") << '"' << json_escape(result.warnings[k]) << '"';
+      s << "],\n"
+        << "  \"detail_scale\": " << result.detail_scale << ",\n"
+        << "  \"anchoring\": \"" << (result.anchored_on_background_patch ? "background patch" : "boundary") << "\",\n"
+        << "  \"region_of_interest\": " << (has_roi ? "true" : "false") << ",\n"
+        << "  \"components\": [";
+      for(std::size_t k = 0; k < result.components.size(); ++k)
+      {
+        const auto& c = result.components[k];
+        s << (k ? ",\n    " : "\n    ") << "{\"id\": " << c.id << ", \"vertices\": " << c.number_of_vertices
+          << ", \"area\": " << c.area << ", \"max_height\": " << c.max_height << ", \"bbox\": [" << c.bbox_min.x()
+          << ", " << c.bbox_min.y() << ", " << c.bbox_min.z() << ", " << c.bbox_max.x() << ", " << c.bbox_max.y()
+          << ", " << c.bbox_max.z() << "], \"touches_boundary\": " << (c.touches_boundary ? "true" : "false") << "}";
+      }
+      s << (result.components.empty() ? "" : "\n  ") << "],\n"
         << "  \"max_relief_height\": " << hmax << ",\n"
         << "  \"refinement_rounds\": " << result.refinement_rounds << ",\n"
         << "  \"mixture\": {\"background\": {\"weight\": " << result.mixture.background_weight
         << ", \"mean\": " << result.mixture.background_mean << ", \"sigma\": " << result.mixture.background_sigma
         << "}, \"relief\": {\"weight\": " << result.mixture.relief_weight << ", \"mean\": " << result.mixture.relief_mean
         << ", \"sigma\": " << result.mixture.relief_sigma << "}},\n"
-        << "  \"seconds\": {\"smooth_normals\": " << result.times.smooth_normals
+        << "  \"seconds\": {\"remove_detail\": " << result.times.remove_detail
+        << ", \"smooth_normals\": " << result.times.smooth_normals
         << ", \"reconstruct_base\": " << result.times.reconstruct_base
         << ", \"compute_heights\": " << result.times.compute_heights << ", \"segment\": " << result.times.segment
         << ", \"refine\": " << result.times.refine << ", \"total\": " << result.times.total() << "}\n"
@@ -316,7 +405,8 @@ int run_extract(int argc, char** argv)
       return fail(EXIT_WRITE, problem);
   }
   if(!o.quiet)
-    std::cerr << "relief: " << result.number_of_relief_vertices << " of " << nv << " vertices are relief ("
+    std::cerr << "relief: " << result.number_of_relief_vertices << " of " << nv << " vertices are relief in "
+              << result.components.size() << " component" << (result.components.size() == 1 ? "" : "s") << " ("
               << (lowered ? "lowered" : "raised") << ", threshold " << result.threshold << ", "
               << std::setprecision(3) << result.times.total() << " s)\n";
   return EXIT_OK;

@@ -42,7 +42,15 @@ struct Normal_smoothing_output
 /// none of its features is wider than about half the region.
 inline double effective_smoothing_scale(const Mesh_arrays& m, double requested)
 {
-    return requested > 0. ? requested : 0.5 * bounding_box_diagonal(m.points);
+  if(requested > 0.)
+    return requested;
+  // the part that is processed: a region of interest leaves the rest isolated
+  std::vector<Vec3> used;
+  used.reserve(m.number_of_vertices());
+  for(std::size_t i = 0; i < m.number_of_vertices(); ++i)
+    if(m.valence(i) > 0)
+      used.push_back(m.points[i]);
+  return 0.5 * bounding_box_diagonal(used);
 }
 
 /// Section 3.1, eq. (1)-(3), with weights made independent of the resolution.

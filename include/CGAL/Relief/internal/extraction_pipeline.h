@@ -44,7 +44,9 @@ using Progress = std::function<void(const std::string&)>;
 /// eroded reliable set grows with the scale until the detail is gone, then
 /// stays (the relief, much wider, keeps its slopes). The chosen scale is the
 /// smallest that keeps 80% of the largest eroded reliable set: as little
-/// low-pass as the data allow. `filtered` receives the positions at that scale.
+/// low-pass as the data allow; when the surface as it is already keeps half of
+/// its vertices reliable, nothing is removed and no other scale is tried.
+/// `filtered` receives the positions at that scale.
 ///
 /// The smoothed normals are those of each low-passed surface: eq. (1)'s weights
 /// fall where the normals vary, so on the raw textured surface they would fall
@@ -57,6 +59,9 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
 {
   const double h = m.mean_edge_length;
   const double largest = 0.25 * effective_smoothing_scale(m, opt.smoothing_scale);
+  std::size_t active = 0;
+  for(std::size_t i = 0; i < m.number_of_vertices(); ++i)
+    active += m.valence(i) > 0;
   Solve_status status;
   std::vector<double> scales;
   std::vector<std::vector<Vec3> > positions, smoothed;
@@ -83,6 +88,9 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
     kept.push_back(std::count(eroded.begin(), eroded.end(), 1));
     positions.push_back(std::move(points));
     smoothed.push_back(std::move(normals));
+    // coherent background over most of the surface as it is: no detail to remove
+    if(candidate == 0. && 2 * kept.back() >= std::ptrdiff_t(active))
+      break;
   }
   const std::ptrdiff_t best = *std::max_element(kept.begin(), kept.end());
   std::size_t k = 0;
@@ -127,6 +135,70 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
   }
   if(seg.number_of_relief == 0)
     seg.threshold = seg.orientation * std::numeric_limits<double>::infinity();
+}
+
+struct Component_summary
+{
+  int id = 0;
+  std::size_t vertices = 0;
+  double area = 0.;       // a third of the area of every face around each vertex
+  double max_height = 0.; // largest |height|
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  bool touches_boundary = false; // a vertex next to the mesh (or region) boundary
+};
+
+inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m, const std::vector<double>& heights,
+                                                           const std::vector<int>& components, int count)
+{
+  std::vector<Component_summary> s(components.size() == m.number_of_vertices() ? std::size_t(std::max(count, 0)) : 0);
+  if(s.empty())
+    return s;
+  for(std::size_t k = 0; k < s.size(); ++k)
+    s[k].id = int(k) + 1;
+  for(const auto& f : m.faces)
+  {
+    const double third = face_normal(m, m.points, std::size_t(&f - m.faces.data())).norm() / 6.;
+    for(std::size_t v : f)
+      if(components[v] > 0)
+        s[std::size_t(components[v] - 1)].area += third;
+  }
+  for(std::size_t i = 0; i < components.size(); ++i)
+  {
+    if(components[i] <= 0)
+      continue;
+    Component_summary& c = s[std::size_t(components[i] - 1)];
+    ++c.vertices;
+    c.max_height = std::max(c.max_height, std::abs(heights[i]));
+    c.lo = c.lo.cwiseMin(m.points[i]);
+    c.hi = c.hi.cwiseMax(m.points[i]);
+    bool near_border = m.on_border[i] != 0;
+    for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1] && !near_border; ++k)
+      near_border = m.on_border[m.ring[k]] != 0;
+    c.touches_boundary = c.touches_boundary || near_border;
+  }
+  return s;
+}
+
+/// What makes the base partly a guess: a relief that reaches the boundary (the
+/// base there is extrapolated from one side), and a relief that covers most of
+/// the surface (the background is then the smaller part and may not be one).
+inline void add_warnings(const Mesh_arrays& m, Extraction_output& out)
+{
+  const std::vector<Component_summary> parts =
+    summarize_components(m, out.heights, out.components, out.number_of_components);
+  double relief_area = 0., total_area = 0.;
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+    total_area += 0.5 * face_normal(m, m.points, f).norm();
+  for(const Component_summary& c : parts)
+  {
+    relief_area += c.area;
+    if(c.touches_boundary)
+      out.warnings.push_back("relief component " + std::to_string(c.id) +
+                             " reaches the boundary: the base under it is extrapolated there");
+  }
+  if(total_area > 0. && relief_area > 0.5 * total_area)
+    out.warnings.push_back("the relief covers " + std::to_string(int(100. * relief_area / total_area + 0.5)) +
+                           "% of the surface: there is no clear base, the background may be relief too");
 }
 
 template <typename Solver>
@@ -336,52 +408,12 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
       for(int c = 1; c <= nc && c < 12; ++c) std::fprintf(stderr, "  comp %d: %d vertices max %g\n", c, cnt[c], mx[c]);
     }
     out.components = connected_components(input, out.segmentation.relief, &out.number_of_components);
+    add_warnings(input, out);
   }
   out.times.refine = clock.lap();
   return out;
 }
 
-struct Component_summary
-{
-  int id = 0;
-  std::size_t vertices = 0;
-  double area = 0.;       // a third of the area of every face around each vertex
-  double max_height = 0.; // largest |height|
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
-  bool touches_boundary = false; // a vertex next to the mesh (or region) boundary
-};
-
-inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m, const std::vector<double>& heights,
-                                                           const std::vector<int>& components, int count)
-{
-  std::vector<Component_summary> s(components.size() == m.number_of_vertices() ? std::size_t(std::max(count, 0)) : 0);
-  if(s.empty())
-    return s;
-  for(std::size_t k = 0; k < s.size(); ++k)
-    s[k].id = int(k) + 1;
-  for(const auto& f : m.faces)
-  {
-    const double third = face_normal(m, m.points, std::size_t(&f - m.faces.data())).norm() / 6.;
-    for(std::size_t v : f)
-      if(components[v] > 0)
-        s[std::size_t(components[v] - 1)].area += third;
-  }
-  for(std::size_t i = 0; i < components.size(); ++i)
-  {
-    if(components[i] <= 0)
-      continue;
-    Component_summary& c = s[std::size_t(components[i] - 1)];
-    ++c.vertices;
-    c.max_height = std::max(c.max_height, std::abs(heights[i]));
-    c.lo = c.lo.cwiseMin(m.points[i]);
-    c.hi = c.hi.cwiseMax(m.points[i]);
-    bool near_border = m.on_border[i] != 0;
-    for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1] && !near_border; ++k)
-      near_border = m.on_border[m.ring[k]] != 0;
-    c.touches_boundary = c.touches_boundary || near_border;
-  }
-  return s;
-}
 
 } // namespace internal
 } // namespace Relief
