@@ -11,8 +11,6 @@
 #include <CGAL/Relief/internal/extraction_core.h>
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <functional>
 
 namespace CGAL {
@@ -44,7 +42,8 @@ using Progress = std::function<void(const std::string&)>;
 /// eroded reliable set grows with the scale until the detail is gone, then
 /// stays (the relief, much wider, keeps its slopes). The chosen scale is the
 /// smallest that keeps 80% of the largest eroded reliable set: as little
-/// low-pass as the data allow; when the surface as it is already keeps half of
+/// low-pass as the data allow (and none when no scale gives back a quarter of
+/// the surface); when the surface as it is already keeps half of
 /// its vertices reliable, nothing is removed and no other scale is tried.
 /// `filtered` receives the positions at that scale.
 ///
@@ -94,8 +93,12 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
   }
   const std::ptrdiff_t best = *std::max_element(kept.begin(), kept.end());
   std::size_t k = 0;
-  while(5 * kept[k] < 4 * best)
-    ++k;
+  // Low-pass must give back a background of at least a quarter of the surface;
+  // otherwise the disagreeing normals come from the shape itself (a relief over
+  // most of it, sharp features), which low-passing would only blur.
+  if(4 * best >= std::ptrdiff_t(active))
+    while(5 * kept[k] < 4 * best)
+      ++k;
   scale = scales[k];
   filtered.swap(positions[k]);
   smoothed_normals.swap(smoothed[k]);
@@ -268,8 +271,7 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   }
   out.normals = ns.normals;
   out.reliable = ns.reliable;
-  if(std::getenv("RELIEF_DEBUG"))
-    std::fprintf(stderr, "reliable %zu of %zu\n", ns.number_of_reliable, n);
+
 
   say("reconstructing the base surface");
   out.status = reconstruct_base_core(m, ns.normals, base_anchors(m, ns.reliable, &out.anchored_on_reliable), out.base,
@@ -394,19 +396,6 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
       out.heights = heights_core(input, out.base);
     if(!out.segmentation.user_threshold)
       keep_significant_relief(input, out.heights, out.segmentation);
-    if(std::getenv("RELIEF_DEBUG"))
-    {
-      std::fprintf(stderr, "detail %g (h %g) band %g threshold %g mix bg %g/%g relief %g/%g w %g\n", out.detail_scale,
-                   input.mean_edge_length, out.band_sigma, out.segmentation.threshold, out.segmentation.mixture.mean[0],
-                   out.segmentation.mixture.sigma[0], out.segmentation.mixture.mean[1], out.segmentation.mixture.sigma[1],
-                   out.segmentation.mixture.weight[1]);
-      int nc = 0;
-      std::vector<int> cc = connected_components(input, out.segmentation.relief, &nc);
-      std::vector<double> mx(nc + 1, 0.);
-      std::vector<int> cnt(nc + 1, 0);
-      for(std::size_t i = 0; i < n; ++i) { mx[cc[i]] = std::max(mx[cc[i]], std::abs(out.heights[i])); cnt[cc[i]]++; }
-      for(int c = 1; c <= nc && c < 12; ++c) std::fprintf(stderr, "  comp %d: %d vertices max %g\n", c, cnt[c], mx[c]);
-    }
     out.components = connected_components(input, out.segmentation.relief, &out.number_of_components);
     add_warnings(input, out);
   }
