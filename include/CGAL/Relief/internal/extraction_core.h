@@ -265,11 +265,18 @@ Solve_status low_pass_positions(const Mesh_arrays& m, double scale, std::vector<
   return status;
 }
 
-/// Where the base is anchored: the border of every connected part that has one;
-/// on a closed part, its largest connected patch of reliable normals. That
-/// patch is the background: it surrounds the reliefs and joins up around them,
-/// while reliable patches inside a relief are its flat tops, cut off by slopes.
-inline std::vector<char> base_anchors(const Mesh_arrays& m, const std::vector<char>& reliable, bool* closed_part = nullptr)
+/// Where the base is anchored. On every connected part, the largest connected
+/// patch of reliable normals is its background: it surrounds the reliefs and
+/// joins up around them, while reliable patches inside a relief are its flat
+/// tops, cut off by slopes. A part with a boundary is anchored on its boundary,
+/// except where the boundary cuts a relief (a run of boundary vertices off the
+/// background that holds a relief's top): those stay free instead of pinning
+/// the base to the relief. A closed part is anchored on the patch itself.
+///
+/// With `free_cut_reliefs` false the whole boundary anchors: over fine detail,
+/// the boundary's normals are noisy and a reliable vertex on it proves nothing.
+inline std::vector<char> base_anchors(const Mesh_arrays& m, const std::vector<char>& reliable, bool* closed_part = nullptr,
+                                      bool free_cut_reliefs = true)
 {
   const std::size_t n = m.number_of_vertices();
   std::vector<char> all(n, 0);
@@ -281,29 +288,50 @@ inline std::vector<char> base_anchors(const Mesh_arrays& m, const std::vector<ch
   for(std::size_t i = 0; i < n; ++i)
     if(m.on_border[i])
       part_has_border[std::size_t(part[i])] = 1;
-  std::vector<char> anchors = m.on_border;
-  if(closed_part != nullptr)
-    *closed_part = false;
-  if(std::find(part_has_border.begin() + 1, part_has_border.end(), 0) == part_has_border.end())
-    return anchors;
-  if(closed_part != nullptr)
-    *closed_part = true;
   const std::vector<int> patch = connected_components(m, reliable);
-  // components are numbered by decreasing size: the first seen in a part is its largest
+  // components are numbered by decreasing size: the smallest id seen in a part is its largest
   std::vector<int> best(std::size_t(parts) + 1, 0);
   for(std::size_t i = 0; i < n; ++i)
   {
     const std::size_t p = std::size_t(part[i]);
-    if(part_has_border[p] || patch[i] == 0 || m.valence(i) == 0)
-      continue;
-    if(best[p] == 0 || patch[i] < best[p])
+    if(patch[i] != 0 && m.valence(i) > 0 && (best[p] == 0 || patch[i] < best[p]))
       best[p] = patch[i];
   }
+  std::vector<char> border_in_patch(std::size_t(parts) + 1, 0), outside(n, 0);
   for(std::size_t i = 0; i < n; ++i)
   {
+    const bool in_patch = patch[i] != 0 && patch[i] == best[std::size_t(part[i])];
+    if(m.on_border[i] && in_patch)
+      border_in_patch[std::size_t(part[i])] = 1;
+    outside[i] = m.on_border[i] && !in_patch;
+  }
+  // A run of boundary vertices off the background is a relief cut by the
+  // boundary when it holds a reliable vertex (the relief's top); without one it
+  // is the base bending away from the smoothed surface, and stays anchored.
+  int runs = 0;
+  const std::vector<int> run = connected_components(m, outside, &runs);
+  std::vector<char> run_is_relief(std::size_t(runs) + 1, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    if(run[i] > 0 && patch[i] != 0)
+      run_is_relief[std::size_t(run[i])] = 1;
+  std::vector<char> anchors(n, 0);
+  if(closed_part != nullptr)
+    *closed_part = false;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(m.valence(i) == 0)
+      continue;
     const std::size_t p = std::size_t(part[i]);
-    if(!part_has_border[p] && patch[i] != 0 && patch[i] == best[p])
-      anchors[i] = 1;
+    const bool in_patch = patch[i] != 0 && patch[i] == best[p];
+    if(part_has_border[p])
+      anchors[i] = m.on_border[i] &&
+                   (!free_cut_reliefs || in_patch || !border_in_patch[p] || !run_is_relief[std::size_t(run[i])]);
+    else
+    {
+      anchors[i] = in_patch;
+      if(closed_part != nullptr)
+        *closed_part = true;
+    }
   }
   return anchors;
 }

@@ -37,12 +37,12 @@ using Progress = std::function<void(const std::string&)>;
 
 /// Fine detail (a texture, scan noise) makes every normal disagree with the
 /// smoothed surface, so that the reliable set shrinks to scattered points that
-/// the erosion removes. The positions are low-passed at 0, 2h, 4h, 8h, 16h (h
+/// the erosion removes. The positions are low-passed at 0, 2h, 4h, 6h, 8h, 12h, 16h (h
 /// the mean edge length, never beyond a quarter of the smoothing scale); the
 /// eroded reliable set grows with the scale until the detail is gone, then
 /// stays (the relief, much wider, keeps its slopes). The chosen scale is the
-/// smallest that keeps 80% of the largest eroded reliable set: as little
-/// low-pass as the data allow (and none when no scale gives back a quarter of
+/// smallest that keeps 90% of the largest eroded reliable set: as little
+/// low-pass as the data allow (and none when no scale gives back a tenth of
 /// the surface); when the surface as it is already keeps half of
 /// its vertices reliable, nothing is removed and no other scale is tried.
 /// `filtered` receives the positions at that scale.
@@ -65,7 +65,7 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
   std::vector<double> scales;
   std::vector<std::vector<Vec3> > positions, smoothed;
   std::vector<std::ptrdiff_t> kept;
-  for(double candidate : {0., 2. * h, 4. * h, 8. * h, 16. * h})
+  for(double candidate : {0., 2. * h, 4. * h, 6. * h, 8. * h, 12. * h, 16. * h})
   {
     if(candidate > largest)
       break;
@@ -93,11 +93,11 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
   }
   const std::ptrdiff_t best = *std::max_element(kept.begin(), kept.end());
   std::size_t k = 0;
-  // Low-pass must give back a background of at least a quarter of the surface;
+  // Low-pass must give back a background of at least a tenth of the surface;
   // otherwise the disagreeing normals come from the shape itself (a relief over
   // most of it, sharp features), which low-passing would only blur.
-  if(4 * best >= std::ptrdiff_t(active))
-    while(5 * kept[k] < 4 * best)
+  if(10 * best >= std::ptrdiff_t(active))
+    while(10 * kept[k] < 9 * best)
       ++k;
   scale = scales[k];
   filtered.swap(positions[k]);
@@ -274,8 +274,13 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
 
 
   say("reconstructing the base surface");
-  out.status = reconstruct_base_core(m, ns.normals, base_anchors(m, ns.reliable, &out.anchored_on_reliable), out.base,
-                                     solver);
+  const std::vector<char> anchors = base_anchors(m, ns.reliable, &out.anchored_on_reliable, out.detail_scale == 0.);
+  out.status = reconstruct_base_core(m, ns.normals, anchors, out.base, solver);
+  // The refill keeps the boundary anchors only: on a closed part the region
+  // grows into the background patch wherever the relief's foot reaches it.
+  std::vector<char> fixed(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    fixed[i] = anchors[i] && m.on_border[i];
   out.times.reconstruct_base = clock.lap();
   if(!out.status.success)
     return out;
@@ -306,13 +311,14 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   const int rings = std::max(1, opt.region_dilation_rings);
   std::vector<char> region = dilate(m, out.segmentation.relief, rings);
   for(std::size_t i = 0; i < n; ++i)
-    if(m.on_border[i])
+    if(fixed[i])
       region[i] = 0;
   // Rounds fill positions while the region grows; once it is stable (or the
   // rounds are spent), one last round fills normals for the final base.
   bool final_round = false;
   // Over a textured or noisy background the fill smooths the data around the
-  // region at the detail scale instead of interpolating it.
+  // region instead of interpolating it, with its cut-off an octave above the
+  // detail scale: the detail's residual there is 1/17 of its amplitude.
   const bool smooth_fill = out.detail_scale > 0.;
   const double data_weight = smooth_fill ? std::pow(pi * input.mean_edge_length / out.detail_scale, 4) : 0.;
   for(int round = 0; round < opt.refinement_iterations; ++round)
@@ -320,7 +326,8 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     if(round + 1 >= opt.refinement_iterations)
       final_round = true;
     std::vector<Vec3> base = input.points;
-    Solve_status s = fill_base_core(input, region, base, solver, !final_round || smooth_fill, &bilaplacian, data_weight);
+    Solve_status s =
+      fill_base_core(input, region, base, solver, !final_round || smooth_fill, &bilaplacian, data_weight, &fixed);
     if(!s.success)
     {
       out.status = s;
@@ -370,7 +377,7 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
       if(!region[i] || std::abs(orientation * out.heights[i] - f.mean[0]) <= rim_level)
         continue;
       for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
-        if(!region[m.ring[k]] && !m.on_border[m.ring[k]])
+        if(!region[m.ring[k]] && !fixed[m.ring[k]])
         {
           rim_seeds[i] = 1;
           break;
@@ -380,7 +387,7 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     std::vector<char> grown_rim = dilate(m, rim_seeds, 2 * rings);
     bool changed = false;
     for(std::size_t i = 0; i < n; ++i)
-      if(!region[i] && !m.on_border[i] && (grown[i] || grown_rim[i]))
+      if(!region[i] && !fixed[i] && (grown[i] || grown_rim[i]))
       {
         region[i] = 1;
         changed = true;

@@ -48,6 +48,9 @@ inline Mixture_fit fit_two_gaussians(const std::vector<double>& g, double sigma_
   // assumption on which class is the majority (inside a refill region the
   // relief usually is).
   double c0 = quantile(g, 0.1), c1 = quantile(g, 0.9);
+  // a relief on fewer than a tenth of the vertices: seed its class at the top
+  if(!(c1 - c0 > sigma_floor))
+    c1 = *std::max_element(g.begin(), g.end());
   if(!(c1 - c0 > sigma_floor))
   {
     fit.mean[0] = quantile(g, 0.5);
