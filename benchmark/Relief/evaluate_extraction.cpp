@@ -55,14 +55,7 @@ static std::vector<Scan_case> scan_cases(int resolution)
   auto add = [&](RS::Base b, RS::Shape s, bool lowered, double texture, bool random, double noise, double iou_bar,
                  double base_bar) {
     Scan_case k;
-    k.c.base = b;
-    k.c.shape = s;
-    k.c.lowered = lowered;
-    k.c.resolution = resolution;
-    k.c.texture = texture;
-    k.c.random_texture = random;
-    k.c.noise = noise;
-    k.c.seed = unsigned(std::hash<std::string>()(k.c.label()) % 100000u);
+    k.c = RS::labelled_case(b, s, lowered, resolution, texture, random, noise);
     k.iou_bar = iou_bar;
     k.base_bar = base_bar;
     cases.push_back(k);
@@ -194,13 +187,8 @@ int main(int argc, char** argv)
       for(int lowered = 0; lowered < 2; ++lowered)
         for(int irregular = 1; irregular >= 0; --irregular)
         {
-          RS::Case c;
-          c.base = b;
-          c.shape = s;
-          c.lowered = lowered;
-          c.irregular = irregular;
-          c.resolution = resolution;
-          c.seed = unsigned(std::hash<std::string>()(c.label()) % 100000u); // same case, same mesh, whatever the filter
+          // same case, same mesh, whatever the filter
+          const RS::Case c = RS::labelled_case(b, s, lowered, resolution, 0., false, 0., irregular);
           if(!filter.empty() && c.label().find(filter) == std::string::npos)
             continue;
           RS::Ground_truth g = RS::generate(c);

@@ -223,16 +223,7 @@ TEST(ExtractRelief, ClosedMeshWithoutReliefIsAnchoredOnItsBackground)
 // at 10,000 vertices, with the bars of the issue on real scans.
 RS::Case scan_case(RS::Base base, RS::Shape shape, double texture, bool random, double noise, bool lowered = false)
 {
-  RS::Case c;
-  c.base = base;
-  c.shape = shape;
-  c.texture = texture;
-  c.random_texture = random;
-  c.noise = noise;
-  c.lowered = lowered;
-  c.resolution = 100;
-  c.seed = unsigned(std::hash<std::string>()(c.label()) % 100000u);
-  return c;
+  return RS::labelled_case(base, shape, lowered, 100, texture, random, noise);
 }
 
 struct Scan_quality

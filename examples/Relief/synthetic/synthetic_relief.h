@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -103,6 +104,24 @@ struct Case
     return l;
   }
 };
+
+/// A case whose seed comes from its label: the same case gives the same mesh in
+/// the tests and in the evaluation, whatever else they run.
+inline Case labelled_case(Base base, Shape shape, bool lowered, int resolution, double texture = 0.,
+                          bool random_texture = false, double noise = 0., bool irregular = true)
+{
+  Case c;
+  c.base = base;
+  c.shape = shape;
+  c.lowered = lowered;
+  c.irregular = irregular;
+  c.resolution = resolution;
+  c.texture = texture;
+  c.random_texture = random_texture;
+  c.noise = noise;
+  c.seed = unsigned(std::hash<std::string>()(c.label()) % 100000u);
+  return c;
+}
 
 /// Wavelength of the background texture in sample spacings: fine detail, 4.5
 /// times narrower than the narrowest relief slope of the suite at any resolution.
