@@ -212,8 +212,7 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
   result.detail_scale = out.detail_scale;
   result.anchored_on_background_patch = out.anchored_on_reliable;
   result.component_ids = out.components;
-  for(const internal::Component_summary& c :
-      internal::summarize_components(*arrays, out.heights, out.components, out.number_of_components))
+  for(const internal::Component_summary& c : out.component_summaries)
   {
     Relief_component<Point> rc;
     rc.id = c.id;

@@ -561,6 +561,16 @@ struct Stage_times
   double total() const { return remove_detail + smooth_normals + reconstruct_base + compute_heights + segment + refine; }
 };
 
+struct Component_summary
+{
+  int id = 0;
+  std::size_t vertices = 0;
+  double area = 0.;       // a third of the area of every face around each vertex
+  double max_height = 0.; // largest |height|
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  bool touches_boundary = false; // a vertex next to the mesh (or region) boundary
+};
+
 struct Extraction_output
 {
   Solve_status status;
@@ -574,7 +584,7 @@ struct Extraction_output
   bool anchored_on_reliable = false; // a closed part was anchored on its background patch
   std::vector<int> components;      // 1, 2, ... per separate relief (largest first), 0 background
   int number_of_components = 0;
-  double band_sigma = 0.;           // spread of the background heights measured around the relief
+  std::vector<Component_summary> component_summaries; // one per component, in id order
   std::vector<std::string> warnings; // reasons for low confidence
   Stage_times times;
 };

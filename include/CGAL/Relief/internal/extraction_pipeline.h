@@ -51,13 +51,13 @@ using Progress = std::function<void(const std::string&)>;
 /// fall where the normals vary, so on the raw textured surface they would fall
 /// everywhere and flatten a curved base with the texture.
 template <typename Solver>
-Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options& opt,
+Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options& opt, double smoothing_scale,
                                  const std::vector<Vec3>& input_smoothed_normals, const Sparse& bilaplacian,
                                  Solver& solver, double& scale, std::vector<Vec3>& filtered,
                                  std::vector<Vec3>& smoothed_normals)
 {
   const double h = m.mean_edge_length;
-  const double largest = 0.25 * effective_smoothing_scale(m, opt.smoothing_scale);
+  const double largest = 0.25 * smoothing_scale;
   std::size_t active = 0;
   for(std::size_t i = 0; i < m.number_of_vertices(); ++i)
     active += m.valence(i) > 0;
@@ -77,7 +77,7 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
         return status;
       Mesh_arrays low = m;
       low.points = points;
-      status = smoothed_surface_normals(low, effective_smoothing_scale(m, opt.smoothing_scale), solver, normals);
+      status = smoothed_surface_normals(low, smoothing_scale, solver, normals);
       if(!status.success)
         return status;
     }
@@ -140,16 +140,6 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
     seg.threshold = seg.orientation * std::numeric_limits<double>::infinity();
 }
 
-struct Component_summary
-{
-  int id = 0;
-  std::size_t vertices = 0;
-  double area = 0.;       // a third of the area of every face around each vertex
-  double max_height = 0.; // largest |height|
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
-  bool touches_boundary = false; // a vertex next to the mesh (or region) boundary
-};
-
 inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m, const std::vector<double>& heights,
                                                            const std::vector<int>& components, int count)
 {
@@ -187,12 +177,11 @@ inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m,
 /// the surface (the background is then the smaller part and may not be one).
 inline void add_warnings(const Mesh_arrays& m, Extraction_output& out)
 {
-  const std::vector<Component_summary> parts =
-    summarize_components(m, out.heights, out.components, out.number_of_components);
+  out.component_summaries = summarize_components(m, out.heights, out.components, out.number_of_components);
   double relief_area = 0., total_area = 0.;
   for(std::size_t f = 0; f < m.faces.size(); ++f)
     total_area += 0.5 * face_normal(m, m.points, f).norm();
-  for(const Component_summary& c : parts)
+  for(const Component_summary& c : out.component_summaries)
   {
     relief_area += c.area;
     if(c.touches_boundary)
@@ -237,8 +226,8 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     if(opt.detail_scale < 0.)
     {
       const std::vector<Vec3> input_smoothed = smoothed_normals;
-      out.status = choose_detail_scale(input, opt, input_smoothed, bilaplacian, solver, out.detail_scale, filtered,
-                                       smoothed_normals);
+      out.status = choose_detail_scale(input, opt, smoothing_scale, input_smoothed, bilaplacian, solver,
+                                       out.detail_scale, filtered, smoothed_normals);
     }
     else
     {
@@ -271,7 +260,6 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   }
   out.normals = ns.normals;
   out.reliable = ns.reliable;
-
 
   say("reconstructing the base surface");
   const std::vector<char> anchors = base_anchors(m, ns.reliable, &out.anchored_on_reliable, out.detail_scale == 0.);
@@ -317,8 +305,7 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   // rounds are spent), one last round fills normals for the final base.
   bool final_round = false;
   // Over a textured or noisy background the fill smooths the data around the
-  // region instead of interpolating it, with its cut-off an octave above the
-  // detail scale: the detail's residual there is 1/17 of its amplitude.
+  // region at the detail scale instead of interpolating it.
   const bool smooth_fill = out.detail_scale > 0.;
   const double data_weight = smooth_fill ? std::pow(pi * input.mean_edge_length / out.detail_scale, 4) : 0.;
   for(int round = 0; round < opt.refinement_iterations; ++round)
@@ -357,7 +344,6 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     out.base.swap(base);
     out.heights.swap(h);
     out.segmentation = seg;
-    out.band_sigma = band_sigma;
     out.refinement_rounds = round + 1;
 
     // The region's rim must lie on background: where the base there is off the
@@ -409,7 +395,6 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   out.times.refine = clock.lap();
   return out;
 }
-
 
 } // namespace internal
 } // namespace Relief
