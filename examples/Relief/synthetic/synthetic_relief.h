@@ -406,7 +406,13 @@ inline Ground_truth generate_closed_sphere(const Case& c)
   const double step = std::sqrt(4. * M_PI / double(count));
   Vertex_maker make(c, step, g);
   std::vector<Mesh::Vertex_index> vm(hull.number_of_vertices()), vb(hull.number_of_vertices());
-  for(auto v : hull.vertices())
+  // The hull numbers its vertices in an order that depends on CGAL's global
+  // random generator; the lattice order (z decreases with the index) makes the
+  // noise, drawn vertex after vertex, the same in every program and run.
+  std::vector<Mesh::Vertex_index> lattice_order(hull.vertices().begin(), hull.vertices().end());
+  std::sort(lattice_order.begin(), lattice_order.end(),
+            [&](Mesh::Vertex_index a, Mesh::Vertex_index b) { return hull.point(a).z() > hull.point(b).z(); });
+  for(auto v : lattice_order)
   {
     const Point& p = hull.point(v);
     const Vector d = (p - CGAL::ORIGIN) / std::sqrt((p - CGAL::ORIGIN).squared_length());
