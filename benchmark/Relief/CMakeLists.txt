@@ -1,2 +1,4 @@
 add_executable(evaluate_extraction evaluate_extraction.cpp)
 target_link_libraries(evaluate_extraction PRIVATE Relief_synthetic)
+add_executable(evaluate_editing evaluate_editing.cpp)
+target_link_libraries(evaluate_editing PRIVATE Relief_synthetic)

@@ -21,3 +21,7 @@ CGAL_RELIEF_NAMED_PARAMETER(progress_callback_t, progress_callback, progress_cal
 CGAL_RELIEF_NAMED_PARAMETER(detail_scale_t, detail_scale, detail_scale)
 CGAL_RELIEF_NAMED_PARAMETER(region_of_interest_map_t, region_of_interest_map, region_of_interest_map)
 CGAL_RELIEF_NAMED_PARAMETER(component_map_t, component_map, component_map)
+CGAL_RELIEF_NAMED_PARAMETER(constraint_iterations_t, constraint_iterations, constraint_iterations)
+CGAL_RELIEF_NAMED_PARAMETER(step_length_t, step_length, step_length)
+CGAL_RELIEF_NAMED_PARAMETER(transition_rings_t, transition_rings, transition_rings)
+CGAL_RELIEF_NAMED_PARAMETER(keep_height_t, keep_height, keep_height)
