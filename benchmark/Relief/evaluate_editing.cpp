@@ -102,7 +102,8 @@ int main(int argc, char** argv)
         // the exact answer, where the base unrolls onto a plane
         double exact = -1.;
         double u0, v0, h0;
-        if(RS::unrolled(b, e.base[e.handle.idx()], u0, v0, h0))
+        // the handle's foot (along the normal) is the unrolled position of the handle itself
+        if(RS::unrolled(b, e.mesh.point(e.handle), u0, v0, h0))
         {
           double du = 0., dv = 0., angle = 0., factor = 1.;
           if(op == RS::Edit_operation::translate)

@@ -183,7 +183,7 @@ public:
       return r;
     if(!std::isfinite(angle))
       return failure("the angle is not finite");
-    const internal::Surface_location c = m_patch.foot[std::size_t(m_patch.local[m_number(center)])];
+    const std::size_t c = std::size_t(m_patch.local[m_number(center)]);
     return run([&](std::size_t& steps) {
       return internal::turn_or_scale_patch(m_patch, *m_base, c, angle, 1., false, m_step, m_iterations, &steps);
     });
@@ -198,7 +198,7 @@ public:
       return r;
     if(!(factor > 0.) || !std::isfinite(factor))
       return failure("the scale factor must be a finite number > 0");
-    const internal::Surface_location c = m_patch.foot[std::size_t(m_patch.local[m_number(center)])];
+    const std::size_t c = std::size_t(m_patch.local[m_number(center)]);
     return run([&](std::size_t& steps) {
       return internal::turn_or_scale_patch(m_patch, *m_base, c, 0., factor, keep_height, m_step, m_iterations,
                                            &steps);

@@ -28,6 +28,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <queue>
+#include <utility>
 #include <memory>
 #include <string>
 #include <vector>
@@ -182,6 +184,25 @@ public:
       d = best;
     }
     return location(f, b);
+  }
+
+  /// The base point p whose interpolated normal passes through q (q = p + h n(p)),
+  /// by fixed-point iteration from the closest point. Unlike the closest point on
+  /// the facets, it is consistent with placing a vertex at p + h n(p), so a
+  /// relief vertex does not drift along the base each time its foot is sought again.
+  Surface_location locate_along_normal(const Vec3& q, const Surface_location& from) const
+  {
+    Surface_location l = locate(q, from);
+    for(int it = 0; it < 8; ++it)
+    {
+      const double h = (q - l.point).dot(l.normal);
+      const Surface_location next = locate(q - h * l.normal, l);
+      const double moved = (next.point - l.point).norm();
+      l = next;
+      if(moved <= 1e-12 * (std::abs(h) + 1e-300) || moved == 0.)
+        break;
+    }
+    return l;
   }
 
   /// Projection of q found from scratch (for points given by the user).
@@ -473,7 +494,7 @@ inline bool make_patch(const Mesh_arrays& m, const Base_locator& base, const std
   for(std::size_t i = 0; i < p; ++i)
   {
     const std::size_t v = patch.vertices[i];
-    patch.foot[i] = base.locate(m.points[v], base.at_vertex(v));
+    patch.foot[i] = base.locate_along_normal(m.points[v], base.at_vertex(v));
     patch.height[i] = (m.points[v] - patch.foot[i].point).dot(patch.foot[i].normal);
     patch.position[i] = patch.foot[i].point + patch.height[i] * patch.foot[i].normal;
   }
@@ -517,9 +538,9 @@ struct Move_status
 };
 
 /// One incremental step of Algorithm 1 with a displacement per patch vertex,
-/// each given in the tangent plane of `reference_normal`.
+/// each given in the tangent plane of its `reference_normal` (or of the only one).
 inline Move_status move_step(Moving_patch& patch, const Base_locator& base, const std::vector<Vec3>& displacement,
-                             const Vec3& reference_normal, int iterations, double step_length)
+                             const std::vector<Vec3>& reference_normal, int iterations, double step_length)
 {
   Move_status status;
   const std::size_t p = patch.vertices.size();
@@ -527,7 +548,8 @@ inline Move_status move_step(Moving_patch& patch, const Base_locator& base, cons
   for(std::size_t i = 0; i < p; ++i)
   {
     Surface_location& l = patch.foot[i];
-    const Vec3 target = l.point + transported(displacement[i], reference_normal, l.normal);
+    const Vec3 target =
+      l.point + transported(displacement[i], reference_normal[reference_normal.size() == 1 ? 0 : i], l.normal);
     l = base.locate(target, l);
     // a foot that cannot follow its displacement has met the mesh boundary
     if((l.point - target).norm() > 0.25 * step_length + 1e-3 * displacement[i].norm())
@@ -558,7 +580,7 @@ inline Move_status move_step(Moving_patch& patch, const Base_locator& base, cons
   for(std::size_t i = 0; i < p; ++i)
   {
     Surface_location& l = patch.foot[i];
-    l = base.locate(patch.position[i], l);
+    l = base.locate_along_normal(patch.position[i], l);
     patch.position[i] = l.point + patch.height_scale * patch.height[i] * l.normal;
   }
   for(const Vec3& x : patch.position)
@@ -601,7 +623,7 @@ inline Move_status translate_patch(Moving_patch& patch, const Base_locator& base
     if(delta.norm() > 0.)
       delta *= len / delta.norm();
     std::fill(d.begin(), d.end(), delta);
-    status = move_step(patch, base, d, h.normal, iterations, step_length);
+    status = move_step(patch, base, d, std::vector<Vec3>(1, h.normal), iterations, step_length);
     if(!status.success)
       return status;
   }
@@ -610,28 +632,82 @@ inline Move_status translate_patch(Moving_patch& patch, const Base_locator& base
   return status;
 }
 
-/// Rotation (4.1.2) and scaling (4.1.3) about `center`, in its tangent plane:
-/// each vertex follows its own trace, cut so that no vertex moves more than
-/// `step_length` per step.
-inline Move_status turn_or_scale_patch(Moving_patch& patch, const Base_locator& base, const Surface_location& center,
+/// Coordinates of every patch vertex's foot in the tangent plane at the foot of
+/// `center`, by a discrete exponential map: the tangent frame is carried from the
+/// centre along the shortest paths of the patch edges by minimal rotations, and the
+/// edge vectors are laid down in it with their lengths. On a developable base (a
+/// cylinder) these are the unrolled coordinates; projecting onto the centre's
+/// tangent plane instead would shrink and bend them away from the centre.
+/// `frame1`, `frame2` receive each foot's carried frame.
+inline std::vector<Eigen::Vector2d> exponential_map(const Moving_patch& patch, std::size_t center,
+                                                    std::vector<Vec3>& frame1, std::vector<Vec3>& frame2)
+{
+  const std::size_t p = patch.vertices.size();
+  std::vector<std::vector<std::size_t> > adjacent(p);
+  for(const auto& e : patch.edges)
+  {
+    adjacent[e[0]].push_back(e[1]);
+    adjacent[e[1]].push_back(e[0]);
+  }
+  std::vector<double> distance(p, std::numeric_limits<double>::infinity());
+  std::vector<Eigen::Vector2d> u(p, Eigen::Vector2d::Zero());
+  frame1.assign(p, Vec3::Zero());
+  frame2.assign(p, Vec3::Zero());
+  std::vector<char> done(p, 0);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
+  distance[center] = 0.;
+  tangent_frame(patch.foot[center].normal, frame1[center], frame2[center]);
+  queue.push({0., center});
+  while(!queue.empty())
+  {
+    const std::size_t i = queue.top().second;
+    queue.pop();
+    if(done[i])
+      continue;
+    done[i] = 1;
+    const Vec3& ni = patch.foot[i].normal;
+    for(std::size_t j : adjacent[i])
+    {
+      const Vec3 d = patch.foot[j].point - patch.foot[i].point;
+      const double length = d.norm();
+      if(done[j] || distance[i] + length >= distance[j])
+        continue;
+      distance[j] = distance[i] + length;
+      Vec3 t = d - d.dot(ni) * ni;
+      if(t.norm() > 0.)
+        t *= length / t.norm();
+      u[j] = u[i] + Eigen::Vector2d(t.dot(frame1[i]), t.dot(frame2[i]));
+      Vec3 nj = patch.foot[j].normal;
+      if(nj.dot(ni) < 0.)
+        nj = -nj;
+      const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(ni, nj);
+      frame1[j] = q * frame1[i];
+      frame2[j] = q * frame2[i];
+      queue.push({distance[j], j});
+    }
+  }
+  return u;
+}
+
+/// Rotation (4.1.2) and scaling (4.1.3) about the foot of patch vertex `center`:
+/// each vertex follows its own trace (its exponential-map coordinates turned or
+/// scaled), with a displacement per step laid in its own frame, carried along its
+/// path; steps are cut so that no vertex moves more than `step_length`.
+inline Move_status turn_or_scale_patch(Moving_patch& patch, const Base_locator& base, std::size_t center,
                                        double angle, double factor, bool keep_height, double step_length,
                                        int iterations, std::size_t* steps_done = nullptr)
 {
   Move_status status;
   const std::size_t p = patch.vertices.size();
-  Vec3 e1, e2;
-  tangent_frame(center.normal, e1, e2);
-  // tangent coordinates, with the chord's length so that distances along the base are kept
-  std::vector<Eigen::Vector2d> u(p);
+  std::vector<Vec3> e1, e2;
+  const std::vector<Eigen::Vector2d> u = exponential_map(patch, center, e1, e2);
+  std::vector<Vec3> frame_normal(p);
   double reach = 0.;
   for(std::size_t i = 0; i < p; ++i)
   {
-    const Vec3 d = patch.foot[i].point - center.point;
-    Eigen::Vector2d t(d.dot(e1), d.dot(e2));
-    if(t.norm() > 0.)
-      t *= d.norm() / t.norm();
-    u[i] = t;
-    reach = std::max(reach, t.norm());
+    frame_normal[i] = e1[i].cross(e2[i]);
+    reach = std::max(reach, u[i].norm());
   }
   // the farthest vertex's path: an arc of the angle, and the change of its distance
   const double travel = reach * (std::abs(angle) * std::max(1., factor) + std::abs(factor - 1.));
@@ -640,20 +716,33 @@ inline Move_status turn_or_scale_patch(Moving_patch& patch, const Base_locator& 
   std::vector<Vec3> d(p);
   auto placed = [&](double t, std::size_t i) {
     const double a = t * angle, s = std::pow(factor, t);
-    const Eigen::Vector2d r(std::cos(a) * u[i].x() - std::sin(a) * u[i].y(),
-                            std::sin(a) * u[i].x() + std::cos(a) * u[i].y());
-    return Vec3(s * (r.x() * e1 + r.y() * e2));
+    return Eigen::Vector2d(s * (std::cos(a) * u[i].x() - std::sin(a) * u[i].y()),
+                           s * (std::sin(a) * u[i].x() + std::cos(a) * u[i].y()));
   };
   for(std::size_t s = 1; s <= steps; ++s)
   {
     const double t0 = double(s - 1) / double(steps), t1 = double(s) / double(steps);
     for(std::size_t i = 0; i < p; ++i)
-      d[i] = placed(t1, i) - placed(t0, i);
+    {
+      const Eigen::Vector2d du = placed(t1, i) - placed(t0, i);
+      d[i] = du.x() * e1[i] + du.y() * e2[i];
+    }
     patch.footprint_scale = s0 * std::pow(factor, t1);
     patch.height_scale = keep_height ? h0 : h0 * std::pow(factor, t1);
-    status = move_step(patch, base, d, center.normal, iterations, step_length);
+    status = move_step(patch, base, d, frame_normal, iterations, step_length);
     if(!status.success)
       return status;
+    // carry each frame along its vertex's path
+    for(std::size_t i = 0; i < p; ++i)
+    {
+      Vec3 n = patch.foot[i].normal;
+      if(n.dot(frame_normal[i]) < 0.)
+        n = -n;
+      const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(frame_normal[i], n);
+      e1[i] = q * e1[i];
+      e2[i] = q * e2[i];
+      frame_normal[i] = n;
+    }
   }
   if(steps_done != nullptr)
     *steps_done = steps;
