@@ -4,7 +4,7 @@ include(GoogleTest)
 # Where the public real meshes are expected: ../shared/data/real beside the clone.
 get_filename_component(RELIEF_REAL_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/real" ABSOLUTE)
 
-foreach(t stages extract_relief relief_tool)
+foreach(t stages extract_relief editing relief_tool)
   add_executable(test_${t} test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE Relief_synthetic GTest::gtest_main)
   target_compile_definitions(test_${t} PRIVATE RELIEF_DEFAULT_REAL_DATA="${RELIEF_REAL_DATA_DEFAULT}")

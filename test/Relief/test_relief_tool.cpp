@@ -357,3 +357,118 @@ TEST_F(Tool, SingleTriangleHasNoRelief)
   EXPECT_EQ(lines(p("l.txt")), std::vector<std::string>({"0", "0", "0"}));
   EXPECT_NE(slurp(p("r.json")).find("\"relief_found\": false"), std::string::npos);
 }
+
+TEST_F(Tool, TranslateWritesMeshLabelsAndCorrespondence)
+{
+  const std::string in = generate("--base plane --shape domes", "in.off");
+  const std::string before = slurp(in);
+  ASSERT_EQ(run("extract " + in + " --labels " + p("l.txt") + " --quiet").code, 0);
+  const auto labels = lines(p("l.txt"));
+  // the handle: the relief vertex nearest the middle of the grid
+  std::size_t handle = labels.size();
+  for(std::size_t k = 0; k < 25 && handle == labels.size(); ++k)
+    for(std::size_t i : {1275 - k, 1275 + k})
+      if(i < labels.size() && labels[i] == "1")
+        handle = i;
+  ASSERT_LT(handle, labels.size());
+  const Outcome r = run("translate " + in + " --handle " + std::to_string(handle) + " --to -0.05 -0.1 0 -o " +
+                        p("out.off") + " --labels " + p("l.txt") + " --labels-out " + p("lo.txt") +
+                        " --correspondence " + p("c.txt") + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(in), before);
+  const auto out_labels = lines(p("lo.txt"));
+  const auto corr = lines(p("c.txt"));
+  std::ifstream off(p("out.off"));
+  std::string magic;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  off >> magic >> nv >> nf >> ne;
+  ASSERT_EQ(magic, "OFF");
+  ASSERT_EQ(out_labels.size(), nv);
+  ASSERT_EQ(corr.size(), nv);
+  std::vector<int> seen(labels.size(), 0);
+  std::size_t created = 0;
+  for(std::size_t j = 0; j < nv; ++j)
+  {
+    const long s = std::stol(corr[j]);
+    if(s < 0)
+    {
+      ++created;
+      EXPECT_EQ(out_labels[j], "0");
+      continue;
+    }
+    ASSERT_LT(std::size_t(s), labels.size());
+    ++seen[std::size_t(s)];
+    EXPECT_EQ(out_labels[j], labels[std::size_t(s)]); // labels follow their vertices
+  }
+  EXPECT_GT(created, 0u); // the vacated footprint
+  for(std::size_t i = 0; i < labels.size(); ++i)
+  {
+    EXPECT_LE(seen[i], 1);
+    if(labels[i] == "1")
+      EXPECT_EQ(seen[i], 1) << "relief vertex " << i;
+  }
+  // and the distortion command measures it
+  const Outcome m = run("distortion " + in + " " + p("out.off") + " --correspondence " + p("c.txt") + " --labels " +
+                        p("l.txt"));
+  ASSERT_EQ(m.code, 0) << m.err;
+  const std::string json = slurp(p("stdout.txt"));
+  EXPECT_NE(json.find("\"valid\": true"), std::string::npos) << json;
+  const auto at = json.find("\"edge_length_ratio_sd\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_LT(std::stod(json.substr(at + 24)), 0.01);
+}
+
+TEST_F(Tool, RotateAndScaleExtractFirst)
+{
+  const std::string in = generate("--base sphere --shape disc", "in.off");
+  const auto truth = lines(in + ".truth");
+  std::size_t centre = 0;
+  for(std::size_t k = 0; k < 40; ++k)
+    if(truth[1275 + k] == "1")
+    {
+      centre = 1275 + k;
+      break;
+    }
+  ASSERT_GT(centre, 0u);
+  Outcome r = run("rotate " + in + " --center " + std::to_string(centre) + " --angle 25 -o " + p("r.ply") + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::file_size(p("r.ply")) > 0);
+  r = run("scale " + in + " --center " + std::to_string(centre) + " --factor 0.8 --keep-height -o " + p("s.obj") +
+          " --correspondence " + p("c.txt"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("extracted"), std::string::npos) << r.err; // no --labels: it extracted first
+  EXPECT_TRUE(fs::exists(p("s.obj")));
+}
+
+TEST_F(Tool, EditErrorsExitThreeAndWriteNothing)
+{
+  const std::string in = generate("--base plane --shape disc", "in.off");
+  ASSERT_EQ(run("extract " + in + " --labels " + p("l.txt") + " --quiet").code, 0);
+  const auto labels = lines(p("l.txt"));
+  std::size_t relief = 0, background = 0;
+  for(std::size_t i = 0; i < labels.size(); ++i)
+    (labels[i] == "1" ? relief : background) = i;
+  const std::string common = " -o " + p("out.off") + " --labels " + p("l.txt") + " --correspondence " + p("c.txt");
+  const std::string cases[] = {
+    "translate " + in + " --handle " + std::to_string(background) + " --to 0 0 0" + common, // not on the relief
+    "translate " + in + " --handle " + std::to_string(relief) + " --to 0 0 2" + common,     // off the surface
+    "translate " + in + " --handle " + std::to_string(relief) + " --to 0.98 0.98 0" + common, // across the boundary
+    "scale " + in + " --center " + std::to_string(relief) + " --factor 0" + common,         // factor <= 0
+    "scale " + in + " --center " + std::to_string(relief) + " --factor -2" + common,
+    "rotate " + in + " --center " + std::to_string(background) + " --angle 10" + common};
+  for(const std::string& c : cases)
+  {
+    const Outcome r = run(c);
+    EXPECT_EQ(r.code, 3) << c << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err; // one line
+    EXPECT_FALSE(fs::exists(p("out.off"))) << c;
+    EXPECT_FALSE(fs::exists(p("c.txt"))) << c;
+  }
+  // bad usage: exit 1
+  EXPECT_EQ(run("translate " + in + " --handle 99999 --to 0 0 0 -o " + p("out.off")).code, 1);
+  EXPECT_EQ(run("translate " + in + " --handle x --to 0 0 0 -o " + p("out.off")).code, 1);
+  EXPECT_EQ(run("rotate " + in + " --center 0 -o " + p("out.off")).code, 1);
+  EXPECT_EQ(run("translate " + in + " --handle 0 --to 0 0 0 -o " + in).code, 1);
+  EXPECT_EQ(run("distortion " + in + " " + in + " --labels " + p("l.txt")).code, 1);
+  EXPECT_FALSE(fs::exists(p("out.off")));
+}

@@ -3,7 +3,13 @@
 //
 // The `relief` command-line tool.
 
+#include <CGAL/Relief/edit_relief.h>
 #include <CGAL/Relief/extract_relief.h>
+#include <CGAL/Relief/measure_relief_distortion.h>
+
+#include <CGAL/boost/graph/IO/OBJ.h>
+#include <CGAL/boost/graph/IO/OFF.h>
+#include <CGAL/boost/graph/IO/PLY.h>
 
 #include "relief_io.h"
 
@@ -12,9 +18,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -39,7 +47,12 @@ const char* main_help =
   "usage: relief COMMAND [OPTIONS]\n"
   "\n"
   "commands:\n"
-  "  extract   separate the relief from its base surface (run 'relief extract --help')\n"
+  "  extract     separate the relief from its base surface (run 'relief extract --help')\n"
+  "  translate   slide the relief over its base to a new place\n"
+  "  rotate      turn the relief about the base normal at a vertex\n"
+  "  scale       resize the relief from a vertex\n"
+  "  distortion  measure an edit (edge lengths, angles, heights, validity) as JSON\n"
+  "  (run 'relief COMMAND --help' for the options of each)\n"
   "\n"
   "exit codes: 0 success, 1 bad usage or output path, 2 unreadable or invalid input,\n"
   "            3 the algorithm cannot run on this input, 4 an output could not be written\n";
@@ -412,6 +425,344 @@ int run_extract(int argc, char** argv)
   return EXIT_OK;
 }
 
+const char* edit_help =
+  "usage: relief translate INPUT --handle V --to X Y Z -o OUT [options]\n"
+  "       relief rotate INPUT --center V --angle DEGREES -o OUT [options]\n"
+  "       relief scale INPUT --center V --factor S [--keep-height] -o OUT [options]\n"
+  "\n"
+  "Moves, turns or resizes the relief of INPUT over its base surface, keeping its\n"
+  "shape and its height over the base (Chen et al. 2011, Section 4.1), and writes\n"
+  "the edited surface to OUT (OFF, PLY or OBJ): where the relief was, the surface\n"
+  "becomes the base; where it goes, the background under it is replaced.\n"
+  "V is an input vertex index (0-based, input file order) on the relief; --to is a\n"
+  "point near the surface, projected on the base; the angle is counterclockwise\n"
+  "seen from above the base; the scale is isotropic (heights too) unless --keep-height.\n"
+  "\n"
+  "options:\n"
+  "  --labels L.txt          reuse a segmentation of 'relief extract --labels' (one 1/0 per\n"
+  "                          input vertex); otherwise the tool extracts the relief first\n"
+  "  --labels-out LO.txt     one 1/0 per vertex of OUT: 1 for relief\n"
+  "  --correspondence C.txt  per vertex of OUT, the input vertex it comes from, or -1 for a\n"
+  "                          vertex the edit created; every input relief vertex appears once\n"
+  "  --quiet                 no messages but errors\n"
+  "\n"
+  "exit codes: 0 success, 1 bad usage, 2 unreadable or invalid input, 3 the edit cannot\n"
+  "be made (vertex not on the relief, target off the surface, relief pushed across the\n"
+  "mesh boundary, factor <= 0, no relief), 4 an output could not be written.\n"
+  "Nothing is written when the command fails; INPUT is never written.\n";
+
+const char* distortion_help =
+  "usage: relief distortion BEFORE AFTER --correspondence C.txt --labels L.txt [--keep-height]\n"
+  "\n"
+  "Prints as JSON how an edit changed the relief: the standard deviation of the relief\n"
+  "edge-length ratios after/before with the scale factor taken out, the RMS change of\n"
+  "the triangle angles, the RMS change of the heights over the base and the RMS height\n"
+  "of the created background (both over the relief height), and the validity of AFTER\n"
+  "(manifold, no self-intersection, boundary unchanged, background unchanged away from\n"
+  "the relief). L.txt labels BEFORE; C.txt is the --correspondence of the edit.\n"
+  "--keep-height: the heights were meant to stay (a footprint-only scaling).\n"
+  "exit codes: 0 measured, 1 bad usage or side file, 2 unreadable mesh, 3 not measurable.\n";
+
+bool read_vertex_index(const char* text, std::size_t count, std::size_t& index)
+{
+  char* end = nullptr;
+  const long long k = std::strtoll(text, &end, 10);
+  if(end == text || *end != '\0' || k < 0 || std::size_t(k) >= count)
+    return false;
+  index = std::size_t(k);
+  return true;
+}
+
+/// One integer per line (white space separated), exactly `count` of them, each in [lo, hi].
+std::string read_integers(const std::string& path, std::size_t count, long lo, long hi, std::vector<long>& values)
+{
+  std::ifstream in(path);
+  if(!in)
+    return "cannot read '" + path + "'";
+  values.clear();
+  std::string word;
+  while(in >> word)
+  {
+    char* end = nullptr;
+    const long long k = std::strtoll(word.c_str(), &end, 10);
+    if(end == word.c_str() || *end != '\0' || k < lo || k > hi)
+      return "'" + path + "': '" + word + "' is not an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+    values.push_back(long(k));
+  }
+  if(values.size() != count)
+    return "'" + path + "' has " + std::to_string(values.size()) + " values for " + std::to_string(count) + " vertices";
+  return std::string();
+}
+
+std::string write_mesh(std::ostream& s, const std::string& path, const RT::Mesh& mesh)
+{
+  const std::string ext = RT::lower_extension(path);
+  const auto np = CGAL::parameters::stream_precision(17);
+  if(ext == ".off")
+    CGAL::IO::write_OFF(s, mesh, np);
+  else if(ext == ".ply")
+    CGAL::IO::write_PLY(s, mesh, np);
+  else
+    CGAL::IO::write_OBJ(s, mesh, np);
+  return std::string();
+}
+
+int run_edit(const std::string& command, int argc, char** argv)
+{
+  std::string input, output, labels, labels_out, correspondence;
+  std::vector<double> to;
+  std::string vertex_text;
+  double angle = std::numeric_limits<double>::quiet_NaN(), factor = std::numeric_limits<double>::quiet_NaN();
+  bool keep_height = false, quiet = false;
+  const std::string vertex_option = command == "translate" ? "--handle" : "--center";
+  for(int i = 0; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&](std::string& out) {
+      if(i + 1 >= argc)
+        return false;
+      out = argv[++i];
+      return true;
+    };
+    if(a == "-h" || a == "--help")
+    {
+      std::cout << edit_help;
+      return EXIT_OK;
+    }
+    else if(a == "-o")
+    {
+      if(!value(output))
+        return fail(EXIT_USAGE, "-o needs a file name");
+    }
+    else if(a == "--labels" || a == "--labels-out" || a == "--correspondence")
+    {
+      std::string& target = a == "--labels" ? labels : (a == "--labels-out" ? labels_out : correspondence);
+      if(!value(target))
+        return fail(EXIT_USAGE, a + " needs a file name");
+    }
+    else if(a == vertex_option)
+    {
+      if(!value(vertex_text))
+        return fail(EXIT_USAGE, a + " needs a vertex index");
+    }
+    else if(a == "--to" && command == "translate")
+    {
+      to.clear();
+      for(int k = 0; k < 3; ++k)
+      {
+        double x;
+        if(i + 1 >= argc || !parse_number(argv[i + 1], x))
+          return fail(EXIT_USAGE, "--to needs three numbers: X Y Z");
+        to.push_back(x);
+        ++i;
+      }
+    }
+    else if(a == "--angle" && command == "rotate")
+    {
+      std::string t;
+      if(!value(t) || !parse_number(t.c_str(), angle))
+        return fail(EXIT_USAGE, "--angle needs a number of degrees");
+    }
+    else if(a == "--factor" && command == "scale")
+    {
+      std::string t;
+      if(!value(t) || !parse_number(t.c_str(), factor))
+        return fail(EXIT_USAGE, "--factor needs a number");
+    }
+    else if(a == "--keep-height" && command == "scale")
+      keep_height = true;
+    else if(a == "--quiet")
+      quiet = true;
+    else if(!a.empty() && a[0] == '-')
+      return fail(EXIT_USAGE, "unknown option '" + a + "' (see 'relief " + command + " --help')");
+    else if(input.empty())
+      input = a;
+    else
+      return fail(EXIT_USAGE, "more than one input file ('" + input + "' and '" + a + "')");
+  }
+  if(input.empty())
+    return fail(EXIT_USAGE, command + " needs an input mesh (see 'relief " + command + " --help')");
+  if(vertex_text.empty())
+    return fail(EXIT_USAGE, command + " needs " + vertex_option + " V");
+  if(command == "translate" && to.empty())
+    return fail(EXIT_USAGE, "translate needs --to X Y Z");
+  if(command == "rotate" && std::isnan(angle))
+    return fail(EXIT_USAGE, "rotate needs --angle DEGREES");
+  if(command == "scale" && std::isnan(factor))
+    return fail(EXIT_USAGE, "scale needs --factor S");
+  if(output.empty())
+    return fail(EXIT_USAGE, command + " needs -o OUT");
+  const std::string ext = RT::lower_extension(output);
+  if(ext != ".off" && ext != ".ply" && ext != ".obj")
+    return fail(EXIT_USAGE, "-o writes OFF, PLY or OBJ: name the file *.off, *.ply or *.obj");
+  const std::vector<std::string> outputs = {output, labels_out, correspondence};
+  for(std::size_t i = 0; i < outputs.size(); ++i)
+  {
+    if(outputs[i].empty())
+      continue;
+    if(RT::same_file(outputs[i], input) || (!labels.empty() && RT::same_file(outputs[i], labels)))
+      return fail(EXIT_USAGE, "output '" + outputs[i] + "' is an input file; choose another name");
+    const std::string problem = RT::check_output_path(outputs[i]);
+    if(!problem.empty())
+      return fail(EXIT_USAGE, problem);
+    for(std::size_t j = 0; j < i; ++j)
+      if(!outputs[j].empty() && RT::same_file(outputs[i], outputs[j]))
+        return fail(EXIT_USAGE, "'" + outputs[i] + "' is named for two outputs");
+  }
+  if(command == "scale" && !(factor > 0.))
+    return fail(EXIT_ALGORITHM, "the scale factor must be > 0");
+
+  RT::Input_mesh in;
+  const std::string read_error = RT::read_input_mesh(input, in);
+  if(!read_error.empty())
+    return fail(EXIT_INPUT, read_error);
+  RT::Mesh& mesh = in.mesh;
+  const std::size_t nv = mesh.number_of_vertices();
+  std::size_t vertex = 0;
+  if(!read_vertex_index(vertex_text.c_str(), nv, vertex))
+    return fail(EXIT_USAGE, vertex_option + " '" + vertex_text + "' is not a vertex index below " + std::to_string(nv));
+  const RT::Mesh::Vertex_index v(static_cast<RT::Mesh::size_type>(vertex));
+
+  auto relief = mesh.add_property_map<RT::Mesh::Vertex_index, bool>("v:relief_edit", false).first;
+  auto base = mesh.add_property_map<RT::Mesh::Vertex_index, RT::Point>("v:relief_base").first;
+  std::unique_ptr<CGAL::Relief::Relief_editor<RT::Mesh> > editor;
+  if(!labels.empty())
+  {
+    std::vector<long> values;
+    const std::string problem = read_integers(labels, nv, 0, 1, values);
+    if(!problem.empty())
+      return fail(EXIT_USAGE, problem);
+    for(auto w : mesh.vertices())
+      relief[w] = values[w.idx()] == 1;
+    editor = std::make_unique<CGAL::Relief::Relief_editor<RT::Mesh> >(mesh, relief);
+  }
+  else
+  {
+    const auto r = CGAL::Relief::extract_relief(mesh);
+    if(!r.success)
+      return fail(EXIT_ALGORITHM, "extraction failed: " + r.message);
+    for(auto w : mesh.vertices())
+    {
+      relief[w] = r.is_relief[w.idx()];
+      base[w] = r.base_points[w.idx()];
+    }
+    if(!quiet)
+      std::cerr << "relief: extracted " << r.number_of_relief_vertices << " relief vertices\n";
+    editor = std::make_unique<CGAL::Relief::Relief_editor<RT::Mesh> >(mesh, relief,
+                                                                         RP::base_point_map(base));
+  }
+  if(!editor->is_valid())
+    return fail(EXIT_ALGORITHM, editor->error());
+  CGAL::Relief::Edit_result moved;
+  if(command == "translate")
+    moved = editor->translate(v, RT::Point(to[0], to[1], to[2]));
+  else if(command == "rotate")
+    moved = editor->rotate(v, angle * M_PI / 180.);
+  else
+    moved = editor->scale(v, factor, keep_height);
+  if(!moved.success)
+    return fail(EXIT_ALGORITHM, moved.message);
+  RT::Mesh out;
+  const CGAL::Relief::Edit_result composed = editor->compose(out);
+  if(!composed.success)
+    return fail(EXIT_ALGORITHM, composed.message);
+
+  std::vector<std::pair<std::string, std::function<void(std::ostream&)> > > jobs;
+  jobs.emplace_back(output, [&](std::ostream& s) { write_mesh(s, output, out); });
+  if(!labels_out.empty())
+    jobs.emplace_back(labels_out, [&](std::ostream& s) {
+      for(bool r : composed.is_relief)
+        s << (r ? 1 : 0) << '\n';
+    });
+  if(!correspondence.empty())
+    jobs.emplace_back(correspondence, [&](std::ostream& s) {
+      for(long k : composed.source)
+        s << k << '\n';
+    });
+  for(const auto& job : jobs)
+  {
+    const std::string problem = RT::write_atomically(job.first, job.second);
+    if(!problem.empty())
+    {
+      for(const auto& done : jobs)
+        if(&done == &job)
+          break;
+        else
+          std::remove(done.first.c_str());
+      return fail(EXIT_WRITE, problem);
+    }
+  }
+  if(!quiet)
+    std::cerr << "relief: " << command << ": " << editor->number_of_moving_vertices() << " vertices moved in "
+              << moved.steps << " steps (" << std::setprecision(3) << moved.move_seconds + composed.compose_seconds
+              << " s), " << out.number_of_vertices() << " vertices written\n";
+  return EXIT_OK;
+}
+
+int run_distortion(int argc, char** argv)
+{
+  std::vector<std::string> files;
+  std::string correspondence, labels;
+  bool keep_height = false;
+  for(int i = 0; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if(a == "-h" || a == "--help")
+    {
+      std::cout << distortion_help;
+      return EXIT_OK;
+    }
+    else if((a == "--correspondence" || a == "--labels") && i + 1 < argc)
+      (a == "--labels" ? labels : correspondence) = argv[++i];
+    else if(a == "--keep-height")
+      keep_height = true;
+    else if(!a.empty() && a[0] == '-')
+      return fail(EXIT_USAGE, "unknown or incomplete option '" + a + "' (see 'relief distortion --help')");
+    else
+      files.push_back(a);
+  }
+  if(files.size() != 2 || correspondence.empty() || labels.empty())
+    return fail(EXIT_USAGE, "distortion needs BEFORE AFTER --correspondence C.txt --labels L.txt");
+  RT::Input_mesh before, after;
+  std::string problem = RT::read_input_mesh(files[0], before);
+  if(problem.empty())
+    problem = RT::read_input_mesh(files[1], after);
+  if(!problem.empty())
+    return fail(EXIT_INPUT, problem);
+  const std::size_t nb = before.mesh.number_of_vertices(), na = after.mesh.number_of_vertices();
+  std::vector<long> source, label;
+  problem = read_integers(correspondence, na, -1, long(nb) - 1, source);
+  if(problem.empty())
+    problem = read_integers(labels, nb, 0, 1, label);
+  if(!problem.empty())
+    return fail(EXIT_USAGE, problem);
+  auto relief = before.mesh.add_property_map<RT::Mesh::Vertex_index, bool>("v:relief_edit", false).first;
+  for(auto w : before.mesh.vertices())
+    relief[w] = label[w.idx()] == 1;
+  const CGAL::Relief::Relief_distortion d = CGAL::Relief::measure_relief_distortion(
+    before.mesh, after.mesh, source, relief, RP::keep_height(keep_height));
+  if(!d.success)
+    return fail(EXIT_ALGORITHM, "cannot measure: " + d.message);
+  auto yes = [](bool b) { return b ? "true" : "false"; };
+  std::cout << std::setprecision(6) << "{\n"
+            << "  \"relief_vertices\": " << d.relief_vertices << ",\n"
+            << "  \"relief_height\": " << d.relief_height << ",\n"
+            << "  \"scale_factor\": " << d.scale_factor << ",\n"
+            << "  \"edge_length_ratio_sd\": " << d.edge_length_ratio_sd << ",\n"
+            << "  \"rms_angle_error_degrees\": " << d.rms_angle_error_degrees << ",\n"
+            << "  \"height_error\": " << d.height_error << ",\n"
+            << "  \"vacated_height\": " << d.vacated_height << ",\n"
+            << "  \"created_vertices\": " << d.created_vertices << ",\n"
+            << "  \"every_relief_vertex_once\": " << yes(d.every_relief_vertex_once) << ",\n"
+            << "  \"manifold\": " << yes(d.manifold) << ",\n"
+            << "  \"self_intersects\": " << yes(d.self_intersects) << ",\n"
+            << "  \"boundary_unchanged\": " << yes(d.boundary_unchanged) << ",\n"
+            << "  \"far_background_moved\": " << d.far_background_moved << ",\n"
+            << "  \"valid\": " << yes(d.valid()) << "\n"
+            << "}\n";
+  return EXIT_OK;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -431,6 +782,10 @@ int main(int argc, char** argv)
   {
     if(command == "extract")
       return run_extract(argc - 2, argv + 2);
+    if(command == "translate" || command == "rotate" || command == "scale")
+      return run_edit(command, argc - 2, argv + 2);
+    if(command == "distortion")
+      return run_distortion(argc - 2, argv + 2);
   }
   catch(const std::bad_alloc&)
   {

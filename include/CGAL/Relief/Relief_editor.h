@@ -14,10 +14,22 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Relief {
+
+namespace internal {
+template <typename T>
+struct Is_named_parameters : std::false_type
+{
+};
+template <typename T, typename Tag, typename Base>
+struct Is_named_parameters<CGAL::Named_function_parameters<T, Tag, Base> > : std::true_type
+{
+};
+} // namespace internal
 
 /// \ingroup PkgReliefRef
 /// Outcome of an edit: `success`, or `false` with a one-line `message`; for a
@@ -91,7 +103,8 @@ public:
   ///     \cgalParamDefault{`get(CGAL::vertex_point, tmesh)`}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
-  template <typename IsReliefMap, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+  template <typename IsReliefMap, typename NamedParameters = CGAL::parameters::Default_named_parameters,
+            typename = std::enable_if_t<!internal::Is_named_parameters<IsReliefMap>::value> >
   Relief_editor(const TriangleMesh& tmesh, IsReliefMap is_relief,
                 const NamedParameters& np = CGAL::parameters::default_values())
     : m_number(tmesh)
@@ -127,7 +140,8 @@ public:
   }
 
   /// Runs `extract_relief()` with `np` first and edits the relief it finds.
-  template <typename NamedParameters = CGAL::parameters::Default_named_parameters>
+  template <typename NamedParameters = CGAL::parameters::Default_named_parameters,
+            typename = std::enable_if_t<internal::Is_named_parameters<NamedParameters>::value> >
   explicit Relief_editor(const TriangleMesh& tmesh, const NamedParameters& np = CGAL::parameters::default_values())
     : m_number(tmesh)
   {
