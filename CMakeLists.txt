@@ -26,6 +26,17 @@ target_include_directories(CGAL_Relief INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(CGAL_Relief INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+# TBB (libtbb-dev) runs the per-vertex loops of the editing steps in parallel; optional
+option(RELIEF_USE_TBB "Use TBB where it serves (libtbb-dev)" ON)
+if(RELIEF_USE_TBB)
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+  if(TARGET CGAL::TBB_support)
+    target_link_libraries(CGAL_Relief INTERFACE CGAL::TBB_support)
+  else()
+    message(STATUS "TBB not found: the editing steps run on one core")
+  endif()
+endif()
 target_compile_features(CGAL_Relief INTERFACE cxx_std_17)
 
 install(DIRECTORY include/CGAL DESTINATION include)

@@ -23,8 +23,14 @@
 
 #include <Eigen/Geometry>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -99,6 +105,10 @@ public:
   Base_locator(const Mesh_arrays& m, const std::vector<Vec3>& base) : m_mesh(&m), m_base(base)
   {
     m_normals = vertex_normals(m, base);
+    // feet are sought to a millionth of an edge: far below what a drag of
+    // thousands of steps could accumulate into a visible drift
+    const double tolerance = 1e-6 * (m.mean_edge_length > 0. ? m.mean_edge_length : 1.);
+    m_tolerance2 = tolerance * tolerance;
     const std::size_t n = m.number_of_vertices();
     m_star_begin.assign(n + 1, 0);
     for(const auto& f : m.faces)
@@ -192,15 +202,14 @@ public:
   /// relief vertex does not drift along the base each time its foot is sought again.
   Surface_location locate_along_normal(const Vec3& q, const Surface_location& from) const
   {
-    Surface_location l = locate(q, from);
+    Surface_location l = from;
     for(int it = 0; it < 8; ++it)
     {
-      const double h = (q - l.point).dot(l.normal);
-      const Surface_location next = locate(q - h * l.normal, l);
-      const double moved = (next.point - l.point).norm();
-      l = next;
-      if(moved <= 1e-12 * (std::abs(h) + 1e-300) || moved == 0.)
-        break;
+      const Vec3 offset = q - l.point;
+      const double h = offset.dot(l.normal);
+      if(it > 0 && (offset - h * l.normal).squaredNorm() <= m_tolerance2)
+        break; // q is on the normal line of l
+      l = locate(q - h * l.normal, l);
     }
     return l;
   }
@@ -274,6 +283,7 @@ private:
   std::vector<Vec3> m_normals;
   std::vector<std::size_t> m_star_begin, m_star;
   std::vector<std::array<long, 3> > m_nb;
+  double m_tolerance2 = 0.;
   mutable std::vector<Triangle> m_triangles;
   mutable std::unique_ptr<Tree> m_tree;
 };
@@ -524,11 +534,29 @@ inline Vec3 transported(const Vec3& displacement, const Vec3& reference_normal, 
 {
   if(reference_normal.dot(normal) < 0.)
     normal = -normal;
-  const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(reference_normal, normal);
-  Vec3 d = q * displacement;
+  // the rotation taking the first normal to the second about their common
+  // perpendicular (Rodrigues' formula; the normals are never opposite here)
+  const Vec3 axis = reference_normal.cross(normal);
+  const double c = reference_normal.dot(normal);
+  Vec3 d = c * displacement + axis.cross(displacement) + (axis.dot(displacement) / (1. + c)) * axis;
   d -= d.dot(normal) * normal;
   const double len = d.norm(), target = displacement.norm();
   return len > 0. ? Vec3(d * (target / len)) : Vec3::Zero();
+}
+
+/// Runs f(0) ... f(n - 1), in parallel when CGAL is linked with TBB (the calls must be independent).
+template <typename F>
+void for_each_index(std::size_t n, const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for(std::size_t i = r.begin(); i != r.end(); ++i)
+      f(i);
+  });
+#else
+  for(std::size_t i = 0; i < n; ++i)
+    f(i);
+#endif
 }
 
 struct Move_status
@@ -544,24 +572,29 @@ inline Move_status move_step(Moving_patch& patch, const Base_locator& base, cons
 {
   Move_status status;
   const std::size_t p = patch.vertices.size();
-  // UpdatePosition
-  for(std::size_t i = 0; i < p; ++i)
-  {
+  // UpdatePosition; each vertex on its own, so the loop may run in parallel
+  std::atomic<bool> blocked(false);
+  for_each_index(p, [&](std::size_t i) {
     Surface_location& l = patch.foot[i];
     const Vec3 target =
       l.point + transported(displacement[i], reference_normal[reference_normal.size() == 1 ? 0 : i], l.normal);
     l = base.locate(target, l);
     // a foot that cannot follow its displacement has met the mesh boundary
     if((l.point - target).norm() > 0.25 * step_length + 1e-3 * displacement[i].norm())
-    {
-      status.success = false;
-      status.reason = "the move would push the relief across the mesh boundary";
-      return status;
-    }
+      blocked = true;
     patch.position[i] = l.point + patch.height_scale * patch.height[i] * l.normal;
+  });
+  if(blocked)
+  {
+    status.success = false;
+    status.reason = "the move would push the relief across the mesh boundary";
+    return status;
   }
-  // EdgeLengthPreservation, eq. (4)-(6), Gauss-Seidel over the edges
+  // EdgeLengthPreservation, eq. (4)-(6), Gauss-Seidel over the edges, until no
+  // edge is off by more than a millionth of its length
   for(int it = 0; it < iterations; ++it)
+  {
+    double worst = 0.;
     for(std::size_t e = 0; e < patch.edges.size(); ++e)
     {
       const double t = patch.footprint_scale * patch.edge_tangent[e], r = patch.height_scale * patch.edge_rise[e];
@@ -572,17 +605,20 @@ inline Move_status move_step(Moving_patch& patch, const Base_locator& base, cons
       const double len = d.norm();
       if(!(len > 0.))
         continue;
+      worst = std::max(worst, std::abs(len - rest) / rest);
       const Vec3 correction = (0.5 * (len - rest) / len) * d;
       a -= correction;
       b += correction;
     }
+    if(worst < 1e-6)
+      break;
+  }
   // UpdateHeight
-  for(std::size_t i = 0; i < p; ++i)
-  {
+  for_each_index(p, [&](std::size_t i) {
     Surface_location& l = patch.foot[i];
     l = base.locate_along_normal(patch.position[i], l);
     patch.position[i] = l.point + patch.height_scale * patch.height[i] * l.normal;
-  }
+  });
   for(const Vec3& x : patch.position)
     if(!x.allFinite())
     {
