@@ -25,7 +25,7 @@ namespace RP = CGAL::Relief::parameters;
 
 struct Totals
 {
-  double sd = 0., angle = 0., height = 0., vacated = 0., exact = 0.;
+  double sd = 0., angle = 0., height = 0., vacated = 0., exact = 0., exact_sd = 0.;
   int runs = 0, valid = 0, failed = 0;
 };
 
@@ -52,8 +52,8 @@ int main(int argc, char** argv)
       return 2;
     }
   }
-  std::printf("| case | edit | moved vertices | steps | edge SD | angle RMS (deg) | height err | vacated | exact err | valid | move ms | compose ms |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| case | edit | moved vertices | steps | edge SD | exact edit's edge SD | angle RMS (deg) | height err | vacated | exact err | valid | move ms | compose ms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   Totals totals[3];
   const RS::Base bases[] = {RS::Base::plane, RS::Base::cylinder, RS::Base::sphere, RS::Base::saddle};
   const RS::Shape shapes[] = {RS::Shape::disc, RS::Shape::ring, RS::Shape::strokes, RS::Shape::domes};
@@ -93,14 +93,14 @@ int main(int argc, char** argv)
         if(!composed.success)
         {
           ++t.failed;
-          std::printf("| %s | %s | - | - | - | - | - | - | - | FAILED: %s | - | - |\n", c.label().c_str(),
+          std::printf("| %s | %s | - | - | - | - | - | - | - | - | FAILED: %s | - | - |\n", c.label().c_str(),
                       RS::name(op).c_str(), composed.message.c_str());
           continue;
         }
         const CGAL::Relief::Relief_distortion d =
           CGAL::Relief::measure_relief_distortion(labelled, out, composed.source, relief_map, RP::base_point_map(base_map));
         // the exact answer, where the base unrolls onto a plane
-        double exact = -1.;
+        double exact = -1., exact_sd = -1.;
         double u0, v0, h0;
         // the handle's foot (along the normal) is the unrolled position of the handle itself
         if(RS::unrolled(b, e.mesh.point(e.handle), u0, v0, h0))
@@ -132,6 +132,25 @@ int main(int argc, char** argv)
               ++n;
             }
           exact = std::sqrt(sq / double(std::max<std::size_t>(n, 1))) / (d.relief_height * factor);
+          // the edge-length spread of the exact edit itself: on a cylinder, turning a
+          // relief stretches it by up to height / radius across the axis
+          std::vector<double> ratios;
+          for(auto h : e.mesh.halfedges())
+          {
+            const auto a = e.mesh.source(h), z = e.mesh.target(h);
+            if(a < z && e.is_relief[a.idx()] && e.is_relief[z.idx()])
+              ratios.push_back(std::sqrt(CGAL::squared_distance(
+                                 RS::exact_image(b, e.mesh.point(a), du, dv, u0, v0, angle, factor),
+                                 RS::exact_image(b, e.mesh.point(z), du, dv, u0, v0, angle, factor))) /
+                               std::sqrt(CGAL::squared_distance(e.mesh.point(a), e.mesh.point(z))));
+          }
+          double mean = 0., var = 0.;
+          for(double r : ratios)
+            mean += r / double(ratios.size());
+          for(double r : ratios)
+            var += (r / mean - 1.) * (r / mean - 1.) / double(ratios.size());
+          exact_sd = std::sqrt(var);
+          t.exact_sd = std::max(t.exact_sd, exact_sd);
           t.exact = std::max(t.exact, exact);
         }
         t.sd = std::max(t.sd, d.edge_length_ratio_sd);
@@ -139,17 +158,20 @@ int main(int argc, char** argv)
         t.height = std::max(t.height, d.height_error);
         t.vacated = std::max(t.vacated, d.vacated_height);
         t.valid += d.valid() ? 1 : 0;
-        char exact_text[32] = "-";
+        char exact_text[32] = "-", exact_sd_text[32] = "-";
         if(exact >= 0.)
+        {
           std::snprintf(exact_text, sizeof exact_text, "%.2f%%", 100. * exact);
+          std::snprintf(exact_sd_text, sizeof exact_sd_text, "%.4f", exact_sd);
+        }
         std::string validity = d.valid() ? "yes" : "NO";
         if(!d.valid())
           validity += std::string(d.manifold ? "" : " non-manifold") + (d.self_intersects ? " self-intersecting" : "") +
                       (d.boundary_unchanged ? "" : " boundary") + (d.every_relief_vertex_once ? "" : " correspondence") +
                       (d.far_background_moved ? " far-background" : "");
-        std::printf("| %s | %s | %zu | %zu | %.4f | %.2f | %.2f%% | %.2f%% | %s | %s | %.1f | %.1f |\n",
+        std::printf("| %s | %s | %zu | %zu | %.4f | %s | %.2f | %.2f%% | %.2f%% | %s | %s | %.1f | %.1f |\n",
                     c.label().c_str(), RS::name(op).c_str(), editor.number_of_moving_vertices(), moved.steps,
-                    d.edge_length_ratio_sd, d.rms_angle_error_degrees, 100. * d.height_error, 100. * d.vacated_height,
+                    d.edge_length_ratio_sd, exact_sd_text, d.rms_angle_error_degrees, 100. * d.height_error, 100. * d.vacated_height,
                     exact_text, validity.c_str(), 1000. * moved.move_seconds, 1000. * composed.compose_seconds);
         std::fflush(stdout);
         if(!save.empty())
@@ -159,14 +181,15 @@ int main(int argc, char** argv)
         }
       }
     }
-  std::printf("\n| edit | runs | failed | valid | max edge SD | max angle RMS | max height err | max vacated | max exact err (plane, cylinder) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("\n| edit | runs | failed | valid | max edge SD | max angle RMS | max height err | max vacated | max exact err (plane, cylinder) | max edge SD of the exact edit |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   bool all_met = true;
   for(int op = 0; op < 3; ++op)
   {
     const Totals& t = totals[op];
-    std::printf("| %s | %d | %d | %d | %.4f | %.2f | %.2f%% | %.2f%% | %.2f%% |\n", RS::name(RS::Edit_operation(op)).c_str(),
-                t.runs, t.failed, t.valid, t.sd, t.angle, 100. * t.height, 100. * t.vacated, 100. * t.exact);
+    std::printf("| %s | %d | %d | %d | %.4f | %.2f | %.2f%% | %.2f%% | %.2f%% | %.4f |\n",
+                RS::name(RS::Edit_operation(op)).c_str(), t.runs, t.failed, t.valid, t.sd, t.angle, 100. * t.height,
+                100. * t.vacated, 100. * t.exact, t.exact_sd);
     all_met = all_met && t.failed == 0 && t.valid == t.runs && t.sd <= 0.01 && t.height <= 0.02 && t.vacated <= 0.02 &&
               t.exact <= 0.02;
   }

@@ -8,7 +8,7 @@ target_link_libraries(relief_generate PRIVATE Relief_synthetic)
 
 # One small program per public function
 foreach(example extract_relief smooth_normals reconstruct_base_surface fill_base_surface
-                compute_relief_heights segment_relief)
+                compute_relief_heights segment_relief edit_relief relief_editor)
   add_executable(${example}_example ${example}_example.cpp)
   target_link_libraries(${example}_example PRIVATE Relief_synthetic)
 endforeach()

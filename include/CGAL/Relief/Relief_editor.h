@@ -48,6 +48,7 @@ struct Edit_result
   std::size_t steps = 0;
   double move_seconds = 0.;    ///< the incremental steps
   double compose_seconds = 0.; ///< the Poisson composition and the new mesh
+  explicit operator bool() const { return success; }
 };
 
 /// \ingroup PkgReliefRef

@@ -151,7 +151,31 @@ public:
   /// lies, while that brings it closer.
   Surface_location locate(const Vec3& q, const Surface_location& from) const
   {
+    // first a walk on the projections onto the face planes, across the edge the
+    // projection lies behind: enough on a smooth patch of the base
     std::size_t f = from.face;
+    for(int hop = 0; hop < 16; ++hop)
+    {
+      const auto& t = m_mesh->faces[f];
+      const Vec3 &a = m_base[t[0]], e0 = m_base[t[1]] - a, e1 = m_base[t[2]] - a, d = q - a;
+      const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = d.dot(e0), d21 = d.dot(e1);
+      const double det = d00 * d11 - d01 * d01;
+      if(!(det > 0.))
+        break;
+      const Vec3 lambda(0., (d11 * d20 - d01 * d21) / det, (d00 * d21 - d01 * d20) / det);
+      const Vec3 bary(1. - lambda[1] - lambda[2], lambda[1], lambda[2]);
+      int k = 0;
+      for(int j = 1; j < 3; ++j)
+        if(bary[j] < bary[k])
+          k = j;
+      if(bary[k] >= 0.)
+        return location(f, bary);
+      const long g = m_nb[f][std::size_t((k + 1) % 3)];
+      if(g < 0)
+        break;
+      f = std::size_t(g);
+    }
+    // then the closest point, walking while it gets closer
     Vec3 b;
     double d = closest_in_face(q, f, b);
     for(std::size_t guard = 0; guard < m_mesh->faces.size(); ++guard)
