@@ -711,64 +711,88 @@ inline std::vector<Eigen::Vector2d> exponential_map(const Moving_patch& patch, s
   }
   std::vector<double> distance(p, std::numeric_limits<double>::infinity());
   std::vector<Eigen::Vector2d> u(p, Eigen::Vector2d::Zero());
+  std::vector<long> parent(p, -1);
   frame1.assign(p, Vec3::Zero());
   frame2.assign(p, Vec3::Zero());
   std::vector<char> done(p, 0);
   using Item = std::pair<double, std::size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
   distance[center] = 0.;
-  tangent_frame(patch.foot[center].normal, frame1[center], frame2[center]);
   queue.push({0., center});
+  // the edge from settled i to j laid down in i's frame
+  auto step_from = [&](std::size_t i, std::size_t j) {
+    const Vec3& ni = patch.foot[i].normal;
+    const Vec3 d = patch.foot[j].point - patch.foot[i].point;
+    Vec3 t = d - d.dot(ni) * ni;
+    if(t.norm() > 0.)
+      t *= d.norm() / t.norm();
+    return Eigen::Vector2d(u[i] + Eigen::Vector2d(t.dot(frame1[i]), t.dot(frame2[i])));
+  };
   while(!queue.empty())
   {
-    const std::size_t i = queue.top().second;
+    const std::size_t j = queue.top().second;
     queue.pop();
-    if(done[i])
+    if(done[j])
       continue;
-    done[i] = 1;
-    const Vec3& ni = patch.foot[i].normal;
-    for(std::size_t j : adjacent[i])
+    done[j] = 1;
+    if(parent[j] < 0)
+      tangent_frame(patch.foot[j].normal, frame1[j], frame2[j]);
+    else
     {
-      const Vec3 d = patch.foot[j].point - patch.foot[i].point;
-      const double length = d.norm();
-      if(done[j] || distance[i] + length >= distance[j])
-        continue;
-      distance[j] = distance[i] + length;
-      Vec3 t = d - d.dot(ni) * ni;
-      if(t.norm() > 0.)
-        t *= length / t.norm();
-      u[j] = u[i] + Eigen::Vector2d(t.dot(frame1[i]), t.dot(frame2[i]));
+      // upwind average over the settled neighbours (Schmidt et al. 2006), weighted by
+      // closeness: single-path estimates drift by a fraction of an edge per ring
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      double weight = 0.;
+      for(std::size_t i : adjacent[j])
+        if(done[i] && i != j)
+        {
+          const double w = 1. / std::max((patch.foot[j].point - patch.foot[i].point).norm(), 1e-300);
+          sum += w * step_from(i, j);
+          weight += w;
+        }
+      u[j] = sum / weight;
+      const std::size_t i = std::size_t(parent[j]);
       Vec3 nj = patch.foot[j].normal;
-      if(nj.dot(ni) < 0.)
+      if(nj.dot(patch.foot[i].normal) < 0.)
         nj = -nj;
-      const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(ni, nj);
+      const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(patch.foot[i].normal, nj);
       frame1[j] = q * frame1[i];
       frame2[j] = q * frame2[i];
-      queue.push({distance[j], j});
+    }
+    for(std::size_t k : adjacent[j])
+    {
+      const double length = (patch.foot[k].point - patch.foot[j].point).norm();
+      if(!done[k] && distance[j] + length < distance[k])
+      {
+        distance[k] = distance[j] + length;
+        parent[k] = long(j);
+        queue.push({distance[k], k});
+      }
     }
   }
   return u;
 }
 
 /// Rotation (4.1.2) and scaling (4.1.3) about the foot of patch vertex `center`:
-/// each vertex follows its own trace (its exponential-map coordinates turned or
-/// scaled), with a displacement per step laid in its own frame, carried along its
-/// path; steps are cut so that no vertex moves more than `step_length`.
+/// each vertex follows its own trace, its exponential-map coordinates turned or
+/// scaled; the displacement of a step is given in the centre's tangent plane and
+/// turned to the vertex's normal by the minimal rotation, which on a cylinder and
+/// on a sphere is the transport along the geodesic from the centre (a frame
+/// carried along the vertex's own circle would turn by the curvature it encloses).
+/// Steps are cut so that no vertex moves more than `step_length`.
 inline Move_status turn_or_scale_patch(Moving_patch& patch, const Base_locator& base, std::size_t center,
                                        double angle, double factor, bool keep_height, double step_length,
                                        int iterations, std::size_t* steps_done = nullptr)
 {
   Move_status status;
   const std::size_t p = patch.vertices.size();
-  std::vector<Vec3> e1, e2;
-  const std::vector<Eigen::Vector2d> u = exponential_map(patch, center, e1, e2);
-  std::vector<Vec3> frame_normal(p);
+  std::vector<Vec3> frame1, frame2;
+  const std::vector<Eigen::Vector2d> u = exponential_map(patch, center, frame1, frame2);
+  const Vec3 e1 = frame1[center], e2 = frame2[center];
+  const std::vector<Vec3> reference(1, e1.cross(e2));
   double reach = 0.;
   for(std::size_t i = 0; i < p; ++i)
-  {
-    frame_normal[i] = e1[i].cross(e2[i]);
     reach = std::max(reach, u[i].norm());
-  }
   // the farthest vertex's path: an arc of the angle, and the change of its distance
   const double travel = reach * (std::abs(angle) * std::max(1., factor) + std::abs(factor - 1.));
   const std::size_t steps = std::max<std::size_t>(1, std::size_t(std::ceil(travel / step_length)));
@@ -785,24 +809,13 @@ inline Move_status turn_or_scale_patch(Moving_patch& patch, const Base_locator& 
     for(std::size_t i = 0; i < p; ++i)
     {
       const Eigen::Vector2d du = placed(t1, i) - placed(t0, i);
-      d[i] = du.x() * e1[i] + du.y() * e2[i];
+      d[i] = du.x() * e1 + du.y() * e2;
     }
     patch.footprint_scale = s0 * std::pow(factor, t1);
     patch.height_scale = keep_height ? h0 : h0 * std::pow(factor, t1);
-    status = move_step(patch, base, d, frame_normal, iterations, step_length);
+    status = move_step(patch, base, d, reference, iterations, step_length);
     if(!status.success)
       return status;
-    // carry each frame along its vertex's path
-    for(std::size_t i = 0; i < p; ++i)
-    {
-      Vec3 n = patch.foot[i].normal;
-      if(n.dot(frame_normal[i]) < 0.)
-        n = -n;
-      const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(frame_normal[i], n);
-      e1[i] = q * e1[i];
-      e2[i] = q * e2[i];
-      frame_normal[i] = n;
-    }
   }
   if(steps_done != nullptr)
     *steps_done = steps;
