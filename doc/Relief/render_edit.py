@@ -17,6 +17,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.tri as mtri  # noqa: E402
 import numpy as np  # noqa: E402
 
+from render_relief import view_axes  # noqa: E402  (beside this script)
+
 
 def read_off(path):
     with open(path, "r", encoding="ascii") as f:
@@ -33,17 +35,6 @@ def read_off(path):
         faces.append([int(w) for w in words[pos + 1:pos + 1 + k]])
         pos += 1 + k
     return xyz, np.array(faces, dtype=int)
-
-
-def frame(xyz, faces):
-    e1 = xyz[faces[:, 1]] - xyz[faces[:, 0]]
-    e2 = xyz[faces[:, 2]] - xyz[faces[:, 0]]
-    n = np.cross(e1, e2).sum(axis=0)
-    n /= np.linalg.norm(n)
-    a = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    u = np.cross(n, a)
-    u /= np.linalg.norm(u)
-    return u, np.cross(n, u), n
 
 
 def shade(ax, xyz, faces, axes, edges):
@@ -69,7 +60,7 @@ def main():
     args = ap.parse_args()
     before, fb = read_off(args.before)
     after, fa = read_off(args.after)
-    axes = frame(before, fb)
+    axes = view_axes(before, fb)
     fig, ax = plt.subplots(1, 2, figsize=(12, 6))
     shade(ax[0], before, fb, axes, args.edges)
     ax[0].set_title(f"before: {len(before)} vertices")

@@ -46,8 +46,8 @@ def read_relief_ply(path):
     return xyz, faces, verts[:, col["height"]], verts[:, col["label"]].astype(int)
 
 
-def view_frame(xyz, faces):
-    """Two axes orthogonal to the area-weighted mean normal."""
+def view_axes(xyz, faces):
+    """Two axes orthogonal to the area-weighted mean normal, and that normal."""
     e1 = xyz[faces[:, 1]] - xyz[faces[:, 0]]
     e2 = xyz[faces[:, 2]] - xyz[faces[:, 0]]
     n = np.cross(e1, e2).sum(axis=0)
@@ -55,7 +55,12 @@ def view_frame(xyz, faces):
     a = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
     u = np.cross(n, a)
     u /= np.linalg.norm(u)
-    v = np.cross(n, u)
+    return u, np.cross(n, u), n
+
+
+def view_frame(xyz, faces):
+    """The vertices seen from above the mean normal."""
+    u, v, _ = view_axes(xyz, faces)
     return xyz @ u, xyz @ v
 
 

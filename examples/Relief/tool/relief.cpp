@@ -106,6 +106,26 @@ int fail(int code, const std::string& message)
   return code;
 }
 
+/// Empty when every named output can be created, is none of the inputs and is named once.
+std::string check_outputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs)
+{
+  for(std::size_t i = 0; i < outputs.size(); ++i)
+  {
+    if(outputs[i].empty())
+      continue;
+    for(const std::string& in : inputs)
+      if(!in.empty() && RT::same_file(outputs[i], in))
+        return "output '" + outputs[i] + "' is the input file '" + in + "'; choose another name";
+    const std::string problem = RT::check_output_path(outputs[i]);
+    if(!problem.empty())
+      return problem;
+    for(std::size_t j = 0; j < i; ++j)
+      if(!outputs[j].empty() && RT::same_file(outputs[i], outputs[j]))
+        return "'" + outputs[i] + "' is named for two outputs";
+  }
+  return std::string();
+}
+
 bool parse_number(const char* text, double& value)
 {
   char* end = nullptr;
@@ -217,19 +237,9 @@ int run_extract(int argc, char** argv)
     return fail(EXIT_USAGE, "give --roi-sphere or --roi-vertices, not both");
   const std::vector<std::string> outputs = {o.out_ply,     o.base,   o.heights,   o.labels,
                                             o.relief_mesh, o.report, o.components};
-  for(std::size_t i = 0; i < outputs.size(); ++i)
-  {
-    if(outputs[i].empty())
-      continue;
-    if(RT::same_file(outputs[i], o.input))
-      return fail(EXIT_USAGE, "output '" + outputs[i] + "' is the input file; choose another name");
-    const std::string problem = RT::check_output_path(outputs[i]);
-    if(!problem.empty())
-      return fail(EXIT_USAGE, problem);
-    for(std::size_t j = 0; j < i; ++j)
-      if(!outputs[j].empty() && RT::same_file(outputs[i], outputs[j]))
-        return fail(EXIT_USAGE, "'" + outputs[i] + "' is named for two outputs");
-  }
+  const std::string output_problem = check_outputs(outputs, {o.input});
+  if(!output_problem.empty())
+    return fail(EXIT_USAGE, output_problem);
   if(!o.out_ply.empty() && RT::lower_extension(o.out_ply) != ".ply")
     return fail(EXIT_USAGE, "-o writes PLY: name the file *.ply");
 
@@ -596,19 +606,9 @@ int run_edit(const std::string& command, int argc, char** argv)
   if(ext != ".off" && ext != ".ply" && ext != ".obj")
     return fail(EXIT_USAGE, "-o writes OFF, PLY or OBJ: name the file *.off, *.ply or *.obj");
   const std::vector<std::string> outputs = {output, labels_out, correspondence};
-  for(std::size_t i = 0; i < outputs.size(); ++i)
-  {
-    if(outputs[i].empty())
-      continue;
-    if(RT::same_file(outputs[i], input) || (!labels.empty() && RT::same_file(outputs[i], labels)))
-      return fail(EXIT_USAGE, "output '" + outputs[i] + "' is an input file; choose another name");
-    const std::string problem = RT::check_output_path(outputs[i]);
-    if(!problem.empty())
-      return fail(EXIT_USAGE, problem);
-    for(std::size_t j = 0; j < i; ++j)
-      if(!outputs[j].empty() && RT::same_file(outputs[i], outputs[j]))
-        return fail(EXIT_USAGE, "'" + outputs[i] + "' is named for two outputs");
-  }
+  const std::string output_problem = check_outputs(outputs, {input, labels});
+  if(!output_problem.empty())
+    return fail(EXIT_USAGE, output_problem);
   if(command == "scale" && !(factor > 0.))
     return fail(EXIT_ALGORITHM, "the scale factor must be > 0");
 
