@@ -31,7 +31,7 @@ struct Totals
 
 int main(int argc, char** argv)
 {
-  int resolution = 100, iterations = 4;
+  int resolution = 100, iterations = 2;
   bool true_base = false;
   std::string filter, save;
   for(int i = 1; i < argc; ++i)

@@ -94,7 +94,7 @@ public:
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{constraint_iterations}
   ///     \cgalParamDescription{Gauss-Seidel sweeps over the relief edges per step}
-  ///     \cgalParamDefault{4}
+  ///     \cgalParamDefault{2 (see the user manual for the measured trade-off)}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{transition_rings}
   ///     \cgalParamDescription{rings of background that move with the relief (its foot)}
@@ -299,7 +299,7 @@ private:
     }
     const double mean_edge = m_arrays.mean_edge_length;
     m_step = choose_parameter(get_parameter(np, internal_np::step_length), 0.5 * mean_edge);
-    m_iterations = choose_parameter(get_parameter(np, internal_np::constraint_iterations), 4);
+    m_iterations = choose_parameter(get_parameter(np, internal_np::constraint_iterations), 2);
     const int rings = choose_parameter(get_parameter(np, internal_np::transition_rings), 2);
     if(!(m_step > 0.) || m_iterations < 0 || rings < 1)
     {
@@ -361,7 +361,7 @@ private:
   std::unique_ptr<internal::Base_locator> m_base;
   internal::Moving_patch m_patch, m_rest;
   double m_step = 0., m_target_tolerance = 0.;
-  int m_iterations = 4;
+  int m_iterations = 2;
   std::string m_error;
 };
 
