@@ -31,9 +31,9 @@ struct Scene
   V handle;
   std::size_t relief_vertices = 0;
 
-  explicit Scene(int resolution)
+  Scene(int resolution, RS::Base b)
   {
-    const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::plane, RS::Shape::disc, false, resolution));
+    const RS::Ground_truth g = RS::generate(RS::labelled_case(b, RS::Shape::disc, false, resolution));
     mesh = g.mesh;
     relief = mesh.add_property_map<V, bool>("v:relief", false).first;
     base = mesh.add_property_map<V, RS::Point>("v:base").first;
@@ -54,19 +54,20 @@ struct Scene
   }
 };
 
-const Scene& scene(int resolution)
+const Scene& scene(int resolution, int base)
 {
-  static std::map<int, std::unique_ptr<Scene> > scenes;
-  auto& s = scenes[resolution];
+  static std::map<std::pair<int, int>, std::unique_ptr<Scene> > scenes;
+  auto& s = scenes[{resolution, base}];
   if(!s)
-    s = std::make_unique<Scene>(resolution);
+    s = std::make_unique<Scene>(resolution, RS::Base(base));
   return *s;
 }
 
-// 365 x 365 samples: 133,225 vertices, a disc of about 20,000 relief vertices
+// 365 x 365 samples: 133,225 vertices, a disc of about 20,000 relief vertices, on a
+// plane (0: the constraints are met after one sweep) and on a sphere cap (2)
 void BM_EditStep(benchmark::State& state)
 {
-  const Scene& s = scene(int(state.range(0)));
+  const Scene& s = scene(int(state.range(0)), int(state.range(1)));
   CGAL::Relief::Relief_editor<Mesh> editor(s.mesh, s.relief, RP::base_point_map(s.base));
   if(!editor.is_valid())
   {
@@ -91,17 +92,17 @@ void BM_EditStep(benchmark::State& state)
   state.counters["steps_per_iteration"] = double(steps) / double(state.iterations());
   state.counters["ms_per_step"] = benchmark::Counter(double(steps) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_EditStep)->Arg(365)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EditStep)->Args({365, 0})->Args({365, 2})->Unit(benchmark::kMillisecond);
 
 // 245 x 245 samples: 60,025 vertices; a drag of 100 steps, then the composition
 void BM_DragAndCompose(benchmark::State& state)
 {
-  const Scene& s = scene(int(state.range(0)));
+  const Scene& s = scene(int(state.range(0)), int(state.range(1)));
   std::size_t steps = 0;
   for(auto _ : state)
   {
-    CGAL::Relief::Relief_editor<Mesh> editor(s.mesh, s.relief, RP::base_point_map(s.base));
     state.PauseTiming(); // the editor's set-up is paid once per session, not per drag
+    CGAL::Relief::Relief_editor<Mesh> editor(s.mesh, s.relief, RP::base_point_map(s.base));
     const RS::Vector direction = RS::Vector(-1., 1., 0.) / std::sqrt(2.);
     const RS::Point target = s.base[s.handle] + (100. * editor.step_length()) * direction;
     state.ResumeTiming();
@@ -116,19 +117,19 @@ void BM_DragAndCompose(benchmark::State& state)
   state.counters["relief_vertices"] = double(s.relief_vertices);
   state.counters["steps"] = double(steps);
 }
-BENCHMARK(BM_DragAndCompose)->Arg(245)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_DragAndCompose)->Args({245, 0})->Args({245, 2})->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // the editor's set-up alone (base locator, patch, rest lengths), for reference
 void BM_EditorSetup(benchmark::State& state)
 {
-  const Scene& s = scene(int(state.range(0)));
+  const Scene& s = scene(int(state.range(0)), int(state.range(1)));
   for(auto _ : state)
   {
     CGAL::Relief::Relief_editor<Mesh> editor(s.mesh, s.relief, RP::base_point_map(s.base));
     benchmark::DoNotOptimize(editor.number_of_moving_vertices());
   }
 }
-BENCHMARK(BM_EditorSetup)->Arg(245)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_EditorSetup)->Args({245, 0})->Unit(benchmark::kMillisecond)->Iterations(3);
 
 } // namespace
 

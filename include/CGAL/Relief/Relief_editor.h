@@ -311,6 +311,8 @@ private:
                              m_patch, m_error))
       return;
     m_rest = m_patch;
+    // targets are found with a tree; built here so that the first move does not stall
+    m_base->prepare_global_search();
     // a target is on the surface when it is within the relief's height (or a few
     // edges on a flat relief) of the base
     double hmax = 0.;

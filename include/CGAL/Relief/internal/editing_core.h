@@ -238,6 +238,13 @@ public:
     return l;
   }
 
+  /// Builds the search tree of `locate(q)` now rather than at its first use.
+  void prepare_global_search() const
+  {
+    if(!m_tree)
+      build_tree();
+  }
+
   /// Projection of q found from scratch (for points given by the user).
   Surface_location locate(const Vec3& q) const
   {
@@ -271,6 +278,7 @@ private:
   void build_tree() const
   {
     m_triangles.clear();
+    m_triangles.reserve(m_mesh->faces.size());
     for(const auto& f : m_mesh->faces)
       m_triangles.emplace_back(P(m_base[f[0]]), P(m_base[f[1]]), P(m_base[f[2]]));
     m_tree = std::make_unique<Tree>(m_triangles.begin(), m_triangles.end());
