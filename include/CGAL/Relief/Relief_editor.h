@@ -307,7 +307,7 @@ private:
       return;
     }
     m_base = std::make_unique<internal::Base_locator>(m_arrays, base);
-    if(!internal::make_patch(m_arrays, *m_base, m_base->neighbours(), relief, internal::patch_rings(m_arrays, relief, rings, 1),
+    if(!internal::make_patch(m_arrays, *m_base, m_base->neighbours(), internal::patch_vertices(m_arrays, relief, rings, 1),
                              m_patch, m_error))
       return;
     m_rest = m_patch;

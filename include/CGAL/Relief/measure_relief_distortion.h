@@ -38,6 +38,7 @@ struct Relief_distortion : Stage_result
   bool self_intersects = true;           ///< `CGAL::Polygon_mesh_processing::does_self_intersect()`
   bool boundary_unchanged = false;       ///< the same boundary edges, between the same input vertices
   std::size_t far_background_moved = 0;  ///< output vertices far from both footprints that are not the input's
+                                         ///< (footprint: the relief, two rings of foot and what they enclose)
   /// All the validity conditions hold.
   bool valid() const
   {
@@ -276,11 +277,15 @@ Relief_distortion measure_relief_distortion(const TriangleMesh& before, const Tr
   };
   r.boundary_unchanged = boundary_edges(b.arrays, nullptr) == boundary_edges(a.arrays, &source);
   // far from every relief or created vertex, the output is the input
-  // the old footprint: the relief and the background it encloses (a ring's centre)
+  // the old footprint: the relief, its foot (two rings, as the editor moves) and the
+  // background they enclose (a ring's centre, the inside of a letter)
+  const std::vector<char> foot = internal::dilate(b.arrays, relief, 2);
   std::vector<char> footprint_face(b.arrays.faces.size(), 0);
   for(std::size_t f = 0; f < footprint_face.size(); ++f)
-    for(std::size_t v : b.arrays.faces[f])
-      footprint_face[f] = footprint_face[f] || relief[v];
+  {
+    const auto& t = b.arrays.faces[f];
+    footprint_face[f] = (foot[t[0]] && foot[t[1]] && foot[t[2]]) || relief[t[0]] || relief[t[1]] || relief[t[2]];
+  }
   internal::fill_enclosed(locator.neighbours(), footprint_face);
   std::vector<char> footprint(nb, 0);
   for(std::size_t f = 0; f < footprint_face.size(); ++f)

@@ -456,35 +456,35 @@ struct Moving_patch
   std::vector<Vec3> position;                   // current position
   double footprint_scale = 1.;
   double height_scale = 1.;
-  int rings = 0;                                // background rings that move with the relief
 };
 
-/// Rings of background that move with the relief: `rings`, or more when two
-/// relief parts are so close that the places they go to would touch (they then
-/// move as one patch).
-inline int patch_rings(const Mesh_arrays& m, const std::vector<char>& relief, int rings, int margin)
+/// The vertices that move: the relief grown by `rings` rings, and, where two relief
+/// parts are so close that the places they go to would touch, the background
+/// between them (a morphological closing: grown further, then shrunk back, so
+/// that the outline elsewhere stays `rings` away from the relief).
+inline std::vector<char> patch_vertices(const Mesh_arrays& m, const std::vector<char>& relief, int rings, int margin)
 {
-  for(int attempt = 0; attempt < 4; ++attempt)
+  std::vector<char> set = dilate(m, relief, rings);
+  for(int extra = margin + 2; extra <= 4 * (margin + 2); extra += margin + 2)
   {
     int apart = 0, close = 0;
-    connected_components(m, dilate(m, relief, rings), &apart);
-    connected_components(m, dilate(m, relief, rings + margin + 2), &close);
+    connected_components(m, set, &apart);
+    connected_components(m, dilate(m, set, margin + 2), &close);
     if(apart == close)
       break;
-    rings += margin + 2;
+    set = dilate(m, dilate(m, relief, rings + extra), extra, false);
   }
-  return rings;
+  return set;
 }
 
-/// Builds the patch: the relief vertices grown by `rings` rings, the faces
-/// between them, and the background holes they enclose, so that each component is a disc.
+/// Builds the patch: the faces whose three vertices are in `moving`, and the
+/// background holes they enclose, so that each component is a disc.
 inline bool make_patch(const Mesh_arrays& m, const Base_locator& base, const std::vector<std::array<long, 3> >& nb,
-                       const std::vector<char>& relief, int rings, Moving_patch& patch, std::string& reason)
+                       const std::vector<char>& moving, Moving_patch& patch, std::string& reason)
 {
   const std::size_t n = m.number_of_vertices();
-  const std::vector<char> grown = dilate(m, relief, rings);
+  const std::vector<char>& grown = moving;
   patch = Moving_patch();
-  patch.rings = rings;
   patch.face_in_patch.assign(m.faces.size(), 0);
   for(std::size_t f = 0; f < m.faces.size(); ++f)
     patch.face_in_patch[f] = grown[m.faces[f][0]] && grown[m.faces[f][1]] && grown[m.faces[f][2]];
