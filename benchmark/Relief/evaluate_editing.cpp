@@ -81,7 +81,10 @@ int main(int argc, char** argv)
         CGAL::Relief::Edit_result moved;
         const RS::Point target = e.base[e.handle.idx()] + e.translation;
         if(!editor.is_valid())
-          moved = CGAL::Relief::Edit_result{false, editor.error()};
+        {
+          moved.success = false;
+          moved.message = editor.error();
+        }
         else if(op == RS::Edit_operation::translate)
           moved = editor.translate(e.handle, target);
         else if(op == RS::Edit_operation::rotate)

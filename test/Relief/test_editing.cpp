@@ -166,8 +166,12 @@ TEST(Editing, EditorAcceptsASequenceOfMovesAndResets)
   // the handle ends on the target, and every relief vertex moved by the same vector
   EXPECT_LT(std::sqrt(CGAL::squared_distance(editor.current_position(l.e.handle), start + l.e.translation)), 1e-6);
   for(auto v : l.mesh.vertices())
+  {
     if(l.relief[v])
+    {
       ASSERT_LT(std::sqrt(CGAL::squared_distance(editor.current_position(v), l.mesh.point(v) + l.e.translation)), 1e-6);
+    }
+  }
   // a refused move leaves the relief where it was
   const RS::Point before = editor.current_position(l.e.handle);
   EXPECT_FALSE(editor.translate(l.e.handle, RS::Point(5., 0., 0.)).success);
