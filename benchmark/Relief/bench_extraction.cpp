@@ -1,0 +1,166 @@
+// Copyright (c) 2026 CGAL Relief contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Speed of extraction against what a user would compare it with, on the same
+// generated meshes (a disc on a plane, irregular sampling) of 15K, 60K, 250K and
+// 1M vertices:
+//   Extraction        extract_relief(), with the seconds of each stage as counters
+//   LaplacianLDLT     one SimplicialLDLT factorization and solve (3 right-hand sides)
+//                     of the uniform graph Laplacian with the boundary fixed
+//   FairKnownRegion   CGAL::Polygon_mesh_processing::fair() on the true relief grown by two rings
+//   SmoothShapeStep   one step of CGAL::Polygon_mesh_processing::smooth_shape() on the whole mesh
+//
+//   bench_extraction [--benchmark_filter=/122$|/245$ ...]   (the side of the sample grid is the argument)
+
+#include <CGAL/Relief/extract_relief.h>
+
+#include "synthetic/synthetic_relief.h"
+
+#include <CGAL/Polygon_mesh_processing/fair.h>
+#include <CGAL/Polygon_mesh_processing/smooth_shape.h>
+
+#include <Eigen/SparseCholesky>
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+namespace RS = Relief_synthetic;
+using Mesh = RS::Mesh;
+using V = Mesh::Vertex_index;
+
+namespace {
+
+struct Scene
+{
+  RS::Ground_truth truth;
+  std::vector<V> region; // the true relief grown by two rings
+};
+
+const Scene& scene(int side)
+{
+  static std::map<int, std::unique_ptr<Scene> > scenes;
+  auto& s = scenes[side];
+  if(!s)
+  {
+    s = std::make_unique<Scene>();
+    s->truth = RS::generate(RS::labelled_case(RS::Base::plane, RS::Shape::disc, false, side));
+    const Mesh& m = s->truth.mesh;
+    std::vector<char> in(m.number_of_vertices(), 0);
+    for(auto v : m.vertices())
+      in[v.idx()] = s->truth.label[v.idx()] != 0;
+    for(int ring = 0; ring < 2; ++ring)
+    {
+      std::vector<char> next = in;
+      for(auto v : m.vertices())
+        if(in[v.idx()])
+          for(auto w : CGAL::vertices_around_target(m.halfedge(v), m))
+            next[w.idx()] = 1;
+      in.swap(next);
+    }
+    for(auto v : m.vertices())
+      if(in[v.idx()] && !m.is_border(v))
+        s->region.push_back(v);
+  }
+  return *s;
+}
+
+void BM_Extraction(benchmark::State& state)
+{
+  const Mesh& m = scene(int(state.range(0))).truth.mesh;
+  CGAL::Relief::Extraction_times times;
+  for(auto _ : state)
+  {
+    const auto r = CGAL::Relief::extract_relief(m);
+    if(!r.success)
+      state.SkipWithError(r.message.c_str());
+    times = r.times;
+  }
+  state.counters["vertices"] = double(m.number_of_vertices());
+  state.counters["s_remove_detail"] = times.remove_detail;
+  state.counters["s_smooth_normals"] = times.smooth_normals;
+  state.counters["s_reconstruct_base"] = times.reconstruct_base;
+  state.counters["s_heights"] = times.compute_heights;
+  state.counters["s_segment"] = times.segment;
+  state.counters["s_refine"] = times.refine;
+}
+
+void BM_LaplacianLDLT(benchmark::State& state)
+{
+  const Mesh& m = scene(int(state.range(0))).truth.mesh;
+  for(auto _ : state)
+  {
+    // unknowns: the interior vertices; the boundary is fixed at its position
+    std::vector<int> slot(m.number_of_vertices(), -1);
+    int n = 0;
+    for(auto v : m.vertices())
+      if(!m.is_border(v))
+        slot[v.idx()] = n++;
+    std::vector<Eigen::Triplet<double> > t;
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 3);
+    for(auto v : m.vertices())
+    {
+      const int i = slot[v.idx()];
+      if(i < 0)
+        continue;
+      double degree = 0.;
+      for(auto w : CGAL::vertices_around_target(m.halfedge(v), m))
+      {
+        degree += 1.;
+        const int j = slot[w.idx()];
+        if(j >= 0)
+          t.emplace_back(i, j, -1.);
+        else
+          b.row(i) += Eigen::RowVector3d(m.point(w).x(), m.point(w).y(), m.point(w).z());
+      }
+      t.emplace_back(i, i, degree);
+    }
+    Eigen::SparseMatrix<double> L(n, n);
+    L.setFromTriplets(t.begin(), t.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > ldlt(L);
+    if(ldlt.info() != Eigen::Success)
+      state.SkipWithError("factorization failed");
+    const Eigen::MatrixXd x = ldlt.solve(b);
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["vertices"] = double(m.number_of_vertices());
+}
+
+void BM_FairKnownRegion(benchmark::State& state)
+{
+  const Scene& s = scene(int(state.range(0)));
+  for(auto _ : state)
+  {
+    state.PauseTiming();
+    Mesh copy = s.truth.mesh;
+    state.ResumeTiming();
+    if(!CGAL::Polygon_mesh_processing::fair(copy, s.region))
+      state.SkipWithError("fair failed");
+  }
+  state.counters["vertices"] = double(s.truth.mesh.number_of_vertices());
+  state.counters["region"] = double(s.region.size());
+}
+
+void BM_SmoothShapeStep(benchmark::State& state)
+{
+  const Scene& s = scene(int(state.range(0)));
+  for(auto _ : state)
+  {
+    state.PauseTiming();
+    Mesh copy = s.truth.mesh;
+    state.ResumeTiming();
+    CGAL::Polygon_mesh_processing::smooth_shape(copy, 1e-4, CGAL::parameters::number_of_iterations(1));
+  }
+  state.counters["vertices"] = double(s.truth.mesh.number_of_vertices());
+}
+
+// sides 122, 245, 500, 1000: 14,884, 60,025, 250,000 and 1,000,000 vertices
+#define RELIEF_SIZES ->Arg(122)->Arg(245)->Arg(500)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)
+BENCHMARK(BM_Extraction) RELIEF_SIZES;
+BENCHMARK(BM_LaplacianLDLT) RELIEF_SIZES;
+BENCHMARK(BM_FairKnownRegion) RELIEF_SIZES;
+BENCHMARK(BM_SmoothShapeStep) RELIEF_SIZES;
+
+} // namespace
+
+BENCHMARK_MAIN();
