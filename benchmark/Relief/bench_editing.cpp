@@ -101,7 +101,7 @@ void BM_DragAndCompose(benchmark::State& state)
   std::size_t steps = 0;
   for(auto _ : state)
   {
-    state.PauseTiming(); // the editor's set-up is paid once per session, not per drag
+    state.PauseTiming(); // the editor's set-up is paid once per editor, not per drag
     CGAL::Relief::Relief_editor<Mesh> editor(s.mesh, s.relief, RP::base_point_map(s.base));
     const RS::Vector direction = RS::Vector(-1., 1., 0.) / std::sqrt(2.);
     const RS::Point target = s.base[s.handle] + (100. * editor.step_length()) * direction;
