@@ -504,7 +504,7 @@ std::string read_integers(const std::string& path, std::size_t count, long lo, l
   return std::string();
 }
 
-std::string write_mesh(std::ostream& s, const std::string& path, const RT::Mesh& mesh)
+void write_mesh(std::ostream& s, const std::string& path, const RT::Mesh& mesh)
 {
   const std::string ext = RT::lower_extension(path);
   const auto np = CGAL::parameters::stream_precision(17);
@@ -514,7 +514,6 @@ std::string write_mesh(std::ostream& s, const std::string& path, const RT::Mesh&
     CGAL::IO::write_PLY(s, mesh, np);
   else
     CGAL::IO::write_OBJ(s, mesh, np);
-  return std::string();
 }
 
 int run_edit(const std::string& command, int argc, char** argv)

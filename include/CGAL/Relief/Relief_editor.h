@@ -229,7 +229,7 @@ public:
   }
 
   /// Puts the relief back where it was.
-  void reset() { m_patch = m_rest; }
+  void reset() { restore(m_rest); }
 
   /// Writes the edited surface into `out` (its content is replaced; it may be the
   /// input mesh). On failure `out` is not touched.
@@ -241,7 +241,7 @@ public:
     const auto start = std::chrono::steady_clock::now();
     internal::Composed_mesh c;
     const internal::Move_status s =
-      internal::compose(m_arrays, *m_base, m_base->neighbours(), m_patch, m_relief, 1, c);
+      internal::compose(m_arrays, *m_base, m_patch, m_relief, 1, c);
     if(!s.success)
       return failure(s.reason);
     using Out_point = typename boost::property_traits<
@@ -307,10 +307,9 @@ private:
       return;
     }
     m_base = std::make_unique<internal::Base_locator>(m_arrays, base);
-    if(!internal::make_patch(m_arrays, *m_base, m_base->neighbours(), internal::patch_vertices(m_arrays, relief, rings, 1),
-                             m_patch, m_error))
+    if(!internal::make_patch(m_arrays, *m_base, internal::patch_vertices(m_arrays, relief, rings, 1), m_patch, m_error))
       return;
-    m_rest = m_patch;
+    m_rest = pose();
     // targets are found with a tree; built here so that the first move does not stall
     m_base->prepare_global_search();
     // a target is on the surface when it is within the relief's height (or a few
@@ -335,18 +334,34 @@ private:
   Edit_result run(Move move)
   {
     const auto start = std::chrono::steady_clock::now();
-    const internal::Moving_patch before = m_patch;
+    const Pose before = pose(); // only what a move changes, not the patch's topology
     std::size_t steps = 0;
     const internal::Move_status s = move(steps);
     if(!s.success)
     {
-      m_patch = before; // a refused move leaves the relief where it was
+      restore(before); // a refused move leaves the relief where it was
       return failure(s.reason);
     }
     Edit_result r;
     r.steps = steps;
     r.move_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
+  }
+
+  // the state of the moving patch that the moves change
+  struct Pose
+  {
+    std::vector<internal::Surface_location> foot;
+    std::vector<internal::Vec3> position;
+    double footprint_scale = 1., height_scale = 1.;
+  };
+  Pose pose() const { return Pose{m_patch.foot, m_patch.position, m_patch.footprint_scale, m_patch.height_scale}; }
+  void restore(const Pose& p)
+  {
+    m_patch.foot = p.foot;
+    m_patch.position = p.position;
+    m_patch.footprint_scale = p.footprint_scale;
+    m_patch.height_scale = p.height_scale;
   }
 
   static Edit_result failure(const std::string& message)
@@ -361,7 +376,8 @@ private:
   internal::Mesh_arrays m_arrays;
   std::vector<char> m_relief;
   std::unique_ptr<internal::Base_locator> m_base;
-  internal::Moving_patch m_patch, m_rest;
+  internal::Moving_patch m_patch;
+  Pose m_rest;
   double m_step = 0., m_target_tolerance = 0.;
   int m_iterations = 2;
   std::string m_error;

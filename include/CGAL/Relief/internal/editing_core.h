@@ -479,9 +479,10 @@ inline std::vector<char> patch_vertices(const Mesh_arrays& m, const std::vector<
 
 /// Builds the patch: the faces whose three vertices are in `moving`, and the
 /// background holes they enclose, so that each component is a disc.
-inline bool make_patch(const Mesh_arrays& m, const Base_locator& base, const std::vector<std::array<long, 3> >& nb,
-                       const std::vector<char>& moving, Moving_patch& patch, std::string& reason)
+inline bool make_patch(const Mesh_arrays& m, const Base_locator& base, const std::vector<char>& moving,
+                       Moving_patch& patch, std::string& reason)
 {
+  const std::vector<std::array<long, 3> >& nb = base.neighbours();
   const std::size_t n = m.number_of_vertices();
   const std::vector<char>& grown = moving;
   patch = Moving_patch();
@@ -939,10 +940,10 @@ inline bool stitch_loops(const std::vector<std::size_t>& inner, const std::vecto
 /// rings that moved with the relief) is solved with the graph Laplacian of the
 /// stitched mesh: the moved patch's Laplacian coordinates as target inside, a
 /// membrane on the outline, the relief and the background as boundary conditions.
-inline Move_status compose(const Mesh_arrays& m, const Base_locator& base, const std::vector<std::array<long, 3> >& nb,
-                           const Moving_patch& patch, const std::vector<char>& relief, int margin,
+inline Move_status compose(const Mesh_arrays& m, const Base_locator& base, const Moving_patch& patch, const std::vector<char>& relief, int margin,
                            Composed_mesh& out)
 {
+  const std::vector<std::array<long, 3> >& nb = base.neighbours();
   Move_status status;
   const std::size_t n = m.number_of_vertices();
   const std::size_t ncomp = patch.loops.size();
