@@ -1052,7 +1052,7 @@ inline Move_status compose(const Mesh_arrays& m, const Base_locator& base, const
     for(std::size_t v : faces[f])
       used[v] = 1;
 
-  // the seam: the patch loops and `seam_rings` rings inside, solved on the stitched mesh
+  // the stitched mesh's adjacency, for the seam solve below
   std::vector<std::vector<std::size_t> > adjacency(total);
   for(const auto& f : faces)
     for(int k = 0; k < 3; ++k)
