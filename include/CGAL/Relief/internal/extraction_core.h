@@ -64,7 +64,7 @@ inline double effective_smoothing_scale(const Mesh_arrays& m, double requested)
 /// large weight w), and the rest minimise ||L N||^2.
 template <typename Solver>
 Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver& solver,
-                                      std::vector<Vec3>& smoothed_normals, Sparse* bilaplacian_out = nullptr)
+                                      std::vector<Vec3>& smoothed_normals, const Sparse* bilaplacian = nullptr)
 {
   const std::size_t n = m.number_of_vertices();
   const double h = m.mean_edge_length;
@@ -74,10 +74,7 @@ Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver
   // normal variation over a 1-ring (valence 6) of a surface bent at radius `scale`
   const double base_variation = 6. * std::pow(h / scale, 2);
   std::vector<char> pinned(n, 0);
-  Sparse L = uniform_laplacian(m);
-  Sparse A = Sparse(L.transpose()) * L;
-  if(bilaplacian_out != nullptr)
-    *bilaplacian_out = A;
+  Sparse A = bilaplacian != nullptr ? *bilaplacian : internal::bilaplacian(m);
   Eigen::MatrixXd X = to_matrix(m.points), B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
   std::vector<Eigen::Triplet<double> > diag;
   for(std::size_t i = 0; i < n; ++i)
@@ -123,18 +120,17 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
   const std::size_t n = m.number_of_vertices();
   const std::vector<Vec3> normals = vertex_normals(m, m.points);
   std::vector<Vec3> smoothed_normals;
-  Sparse A;
+  Sparse own;
   if(precomputed_smoothed != nullptr && bilaplacian != nullptr)
-  {
     smoothed_normals = *precomputed_smoothed;
-    A = *bilaplacian;
-  }
   else
   {
-    out.status = smoothed_surface_normals(m, scale, solver, smoothed_normals, &A);
+    own = internal::bilaplacian(m);
+    out.status = smoothed_surface_normals(m, scale, solver, smoothed_normals, &own);
     if(!out.status.success)
       return out;
   }
+  const Sparse& A = (precomputed_smoothed != nullptr && bilaplacian != nullptr) ? *bilaplacian : own;
 
   std::vector<char> reliable = normals_agreeing(m, normals, smoothed_normals, reliable_cosine);
   if(forced_unreliable != nullptr)
@@ -184,6 +180,8 @@ Solve_status integrate_edge_vectors(const Mesh_arrays& m, const Guide& guide, co
   for(std::size_t f = 0; f < m.faces.size(); ++f)
   {
     const auto& tri = m.faces[f];
+    if(pinned[tri[0]] && pinned[tri[1]] && pinned[tri[2]])
+      continue; // only the free rows are solved for
     for(int k = 0; k < 3; ++k)
     {
       const std::size_t a = tri[std::size_t(k)], b = tri[std::size_t((k + 1) % 3)];
@@ -357,10 +355,16 @@ inline std::vector<char> base_anchors(const Mesh_arrays& m, const std::vector<ch
 /// then also smooths the background, which is what a textured or noisy one
 /// needs (pinned, every bump of the texture at the region's rim would bend the
 /// fill). `fixed`, when given, replaces the border as the set that never moves.
+///
+/// Both fills solve the same system when there is no data weight: with
+/// `filled_normals`, a position fill also solves for the normals (one
+/// factorization, six right-hand sides) and stores them, and a normal fill of
+/// the same region and input takes them from there instead of solving again.
 template <typename Solver>
 Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& region, std::vector<Vec3>& base,
                             Solver& solver, bool fill_positions = false, const Sparse* bilaplacian = nullptr,
-                            double data_weight = 0., const std::vector<char>* fixed = nullptr)
+                            double data_weight = 0., const std::vector<char>* fixed = nullptr,
+                            Eigen::MatrixXd* filled_normals = nullptr)
 {
   const std::size_t n = m.number_of_vertices();
   const std::vector<char>& never_moves = fixed != nullptr ? *fixed : m.on_border;
@@ -379,8 +383,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   Sparse own;
   if(bilaplacian == nullptr)
   {
-    const Sparse L = uniform_laplacian(m);
-    own = Sparse(L.transpose()) * L;
+    own = internal::bilaplacian(m);
   }
   const Sparse& A = bilaplacian != nullptr ? *bilaplacian : own;
   if(fill_positions)
@@ -401,16 +404,30 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
       D.setFromTriplets(diag.begin(), diag.end());
       status = solve_pinned(Sparse(A + D), B, pinned, X, solver);
     }
+    else if(filled_normals != nullptr)
+    {
+      Eigen::MatrixXd Y(Eigen::Index(n), 6);
+      Y << X, to_matrix(vertex_normals(m, base));
+      status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 6), pinned, Y, solver);
+      X = Y.leftCols(3);
+      *filled_normals = Y.rightCols(3);
+    }
     else
       status = solve_pinned(A, B, pinned, X, solver);
     if(status.success)
       base = to_points(X);
     return status;
   }
-  Eigen::MatrixXd N = to_matrix(vertex_normals(m, base));
-  status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, N, solver);
-  if(!status.success)
-    return status;
+  Eigen::MatrixXd N;
+  if(filled_normals != nullptr && filled_normals->rows() == Eigen::Index(n))
+    N = *filled_normals;
+  else
+  {
+    N = to_matrix(vertex_normals(m, base));
+    status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, N, solver);
+    if(!status.success)
+      return status;
+  }
   std::vector<Vec3> face_normals(m.faces.size());
   for(std::size_t f = 0; f < m.faces.size(); ++f)
   {
@@ -427,7 +444,14 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
 /// Signed distance of every vertex to the base surface: the closest point on
 /// the base triangles (the limit of an MLS projection onto a piecewise-linear
 /// surface), signed by the interpolated base normal at that point.
-inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<Vec3>& base)
+///
+/// `changed`, when given, holds the vertices where the base is not the input
+/// itself: every other vertex lies on the base (height 0), and the search only
+/// needs the faces around the changed ones (two rings beyond them: a vertex
+/// over the changed part is closer to the base below it than to any face
+/// farther out).
+inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<Vec3>& base,
+                                        const std::vector<char>* changed = nullptr)
 {
   using K = CGAL::Simple_cartesian<double>;
   using Triangle = K::Triangle_3;
@@ -439,21 +463,35 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
   std::vector<double> h(n, 0.);
   if(m.faces.empty())
     return h;
+  std::vector<char> near;
+  if(changed != nullptr)
+  {
+    if(std::find(changed->begin(), changed->end(), 1) == changed->end())
+      return h;
+    near = dilate(m, *changed, 2);
+  }
   const std::vector<Vec3> nb = vertex_normals(m, base);
   std::vector<Triangle> triangles;
+  std::vector<std::size_t> face_of;
   triangles.reserve(m.faces.size());
   auto P = [](const Vec3& v) { return K::Point_3(v.x(), v.y(), v.z()); };
-  for(const auto& f : m.faces)
-    triangles.emplace_back(P(base[f[0]]), P(base[f[1]]), P(base[f[2]]));
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+  {
+    const auto& t = m.faces[f];
+    if(changed != nullptr && !near[t[0]] && !near[t[1]] && !near[t[2]])
+      continue;
+    triangles.emplace_back(P(base[t[0]]), P(base[t[1]]), P(base[t[2]]));
+    face_of.push_back(f);
+  }
   Tree tree(triangles.begin(), triangles.end());
   tree.accelerate_distance_queries();
   for(std::size_t i = 0; i < n; ++i)
   {
-    if(m.valence(i) == 0)
+    if(m.valence(i) == 0 || (changed != nullptr && !(*changed)[i]))
       continue;
     const auto hit = tree.closest_point_and_primitive(P(m.points[i]));
     const Vec3 c(hit.first.x(), hit.first.y(), hit.first.z());
-    const std::size_t f = std::size_t(hit.second - triangles.cbegin());
+    const std::size_t f = face_of[std::size_t(hit.second - triangles.cbegin())];
     const auto& t = m.faces[f];
     // barycentric coordinates of the closest point, for a smooth normal
     const Vec3 e0 = base[t[1]] - base[t[0]], e1 = base[t[2]] - base[t[0]], d = c - base[t[0]];

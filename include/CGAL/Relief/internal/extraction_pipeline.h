@@ -77,7 +77,7 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
         return status;
       Mesh_arrays low = m;
       low.points = points;
-      status = smoothed_surface_normals(low, smoothing_scale, solver, normals);
+      status = smoothed_surface_normals(low, smoothing_scale, solver, normals, &bilaplacian);
       if(!status.success)
         return status;
     }
@@ -206,12 +206,11 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
 
   Stopwatch clock;
   // L^T L depends on the connectivity only: built once for every system below
-  const Sparse L = uniform_laplacian(input);
-  const Sparse bilaplacian = Sparse(L.transpose()) * L;
+  const Sparse bilaplacian = internal::bilaplacian(input);
   const double smoothing_scale = effective_smoothing_scale(input, opt.smoothing_scale);
   say("smoothing normals");
   std::vector<Vec3> smoothed_normals;
-  out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals);
+  out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, &bilaplacian);
   if(!out.status.success)
     return out;
   out.times.smooth_normals = clock.lap();
@@ -241,7 +240,7 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
       without_detail = input;
       without_detail.points.swap(filtered);
       if(opt.detail_scale > 0.)
-        out.status = smoothed_surface_normals(without_detail, smoothing_scale, solver, smoothed_normals);
+        out.status = smoothed_surface_normals(without_detail, smoothing_scale, solver, smoothed_normals, &bilaplacian);
       if(!out.status.success)
         return out;
     }
@@ -308,19 +307,21 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   // region at the detail scale instead of interpolating it.
   const bool smooth_fill = out.detail_scale > 0.;
   const double data_weight = smooth_fill ? std::pow(pi * input.mean_edge_length / out.detail_scale, 4) : 0.;
+  // the normals filled with the positions of the last round, while its region stands
+  Eigen::MatrixXd filled_normals;
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
     if(round + 1 >= opt.refinement_iterations)
       final_round = true;
     std::vector<Vec3> base = input.points;
-    Solve_status s =
-      fill_base_core(input, region, base, solver, !final_round || smooth_fill, &bilaplacian, data_weight, &fixed);
+    Solve_status s = fill_base_core(input, region, base, solver, !final_round || smooth_fill, &bilaplacian,
+                                    data_weight, &fixed, smooth_fill ? nullptr : &filled_normals);
     if(!s.success)
     {
       out.status = s;
       break;
     }
-    std::vector<double> h = heights_core(input, base);
+    std::vector<double> h = heights_core(input, base, smooth_fill ? nullptr : &region);
     // Outside the region the base is the input itself and every height is zero:
     // those vertices say nothing about the background's spread. The outer rings
     // of the region were background when it was grown; the heights there that
@@ -378,6 +379,8 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
         region[i] = 1;
         changed = true;
       }
+    if(changed)
+      filled_normals.resize(0, 3);
     if(final_round)
       break;
     if(!changed)

@@ -16,7 +16,9 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -46,6 +48,70 @@ inline Sparse uniform_laplacian(const Mesh_arrays& m)
   Sparse L(static_cast<int>(n), static_cast<int>(n));
   L.setFromTriplets(t.begin(), t.end());
   return L;
+}
+
+/// L^T L for the uniform Laplacian above, assembled column by column from the
+/// 2-rings: (L^T L)_ij = sum over k of L_ki L_kj, the k in increasing order in
+/// every entry, so that the matrix is exactly symmetric. A sparse product
+/// would cost several times more time and a transposed copy of L.
+inline Sparse bilaplacian(const Mesh_arrays& m)
+{
+  const int n = static_cast<int>(m.number_of_vertices());
+  std::vector<double> sum(std::size_t(n), 0.);
+  std::vector<int> seen(std::size_t(n), -1), columns;
+  // (L_k.)'s nonzeros: k itself (1) and its ring (-1 / valence)
+  auto coefficient = [&](std::size_t k, std::size_t j) {
+    return j == k ? 1. : -1. / double(m.valence(k));
+  };
+  std::size_t estimate = 0;
+  for(int i = 0; i < n; ++i)
+    estimate += 3 * m.valence(std::size_t(i)) + 1;
+  Sparse A(n, n);
+  A.reserve(Eigen::Index(estimate));
+  std::vector<std::size_t> around;
+  for(int i = 0; i < n; ++i)
+  {
+    A.startVec(i);
+    const std::size_t ui = std::size_t(i);
+    // the k with L_ki != 0: i and its ring (the ring is sorted)
+    around.clear();
+    bool placed = false;
+    for(std::size_t r = m.ring_begin[ui]; r < m.ring_begin[ui + 1]; ++r)
+    {
+      if(!placed && m.ring[r] > ui)
+      {
+        around.push_back(ui);
+        placed = true;
+      }
+      around.push_back(m.ring[r]);
+    }
+    if(!placed)
+      around.push_back(ui);
+    columns.clear();
+    for(std::size_t k : around)
+    {
+      if(m.valence(k) == 0)
+        continue;
+      const double cki = coefficient(k, ui);
+      auto add = [&](std::size_t j) {
+        if(seen[j] != i)
+        {
+          seen[j] = i;
+          sum[j] = 0.;
+          columns.push_back(int(j));
+        }
+        sum[j] += cki * coefficient(k, j);
+      };
+      add(k);
+      for(std::size_t r = m.ring_begin[k]; r < m.ring_begin[k + 1]; ++r)
+        add(m.ring[r]);
+    }
+    std::sort(columns.begin(), columns.end());
+    for(int j : columns)
+      A.insertBack(j, i) = sum[std::size_t(j)];
+  }
+  A.finalize();
+  return A;
 }
 
 /// True when every connected set of free vertices touches a pinned one, i.e.
@@ -84,6 +150,26 @@ inline bool every_free_component_is_anchored(const Mesh_arrays& m, const std::ve
   return true;
 }
 
+/// A matrix of an injected solver from an Eigen matrix: a copy when the
+/// solver's matrix wraps Eigen's (CGAL::Eigen_sparse_matrix), coefficient by
+/// coefficient for any other model of SparseLinearAlgebraTraits_d::Matrix.
+template <typename Matrix>
+Matrix make_solver_matrix(const Sparse& A)
+{
+  if constexpr(std::is_constructible<Matrix, const Sparse&>::value)
+    return Matrix(A);
+  else
+  {
+    // the square constructor: the rectangular one of CGAL 5.5 reads its
+    // symmetry flag before setting it
+    Matrix M(static_cast<std::size_t>(A.rows()), false);
+    for(Eigen::Index c = 0; c < A.outerSize(); ++c)
+      for(Sparse::InnerIterator it(A, c); it; ++it)
+        M.set_coef(std::size_t(it.row()), std::size_t(c), it.value(), true);
+    return M;
+  }
+}
+
 struct Solve_status
 {
   bool success = true;
@@ -108,25 +194,32 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
 
   using Matrix = typename Solver::Matrix;
   using Vector = typename Solver::Vector;
-  // the square constructor: the rectangular one of CGAL 5.5 reads its
-  // symmetry flag before setting it
-  Matrix M(static_cast<std::size_t>(nf), false);
   Eigen::MatrixXd rhs(nf, B.cols());
   for(Eigen::Index i = 0; i < n; ++i)
     if(slot[std::size_t(i)] >= 0)
       rhs.row(slot[std::size_t(i)]) = B.row(i);
+  // The free block, column by column: the free indices keep the order of the
+  // vertices, so its entries come sorted and are appended in place.
+  Sparse free_block(nf, nf);
+  free_block.reserve(A.nonZeros());
   for(Eigen::Index c = 0; c < A.outerSize(); ++c)
+  {
+    const Eigen::Index sc = slot[std::size_t(c)];
+    if(sc >= 0)
+      free_block.startVec(sc);
     for(Sparse::InnerIterator it(A, c); it; ++it)
     {
-      const Eigen::Index r = it.row();
-      const Eigen::Index sr = slot[std::size_t(r)], sc = slot[std::size_t(c)];
+      const Eigen::Index sr = slot[std::size_t(it.row())];
       if(sr < 0)
         continue;
       if(sc >= 0)
-        M.set_coef(std::size_t(sr), std::size_t(sc), it.value(), true);
+        free_block.insertBack(sr, sc) = it.value();
       else
         rhs.row(sr) -= it.value() * X.row(c);
     }
+  }
+  free_block.finalize();
+  Matrix M = make_solver_matrix<Matrix>(free_block);
 
   typename Solver::NT D;
   if(!solver.factor(M, D))

@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+# Copyright (c) 2026 CGAL Relief contributors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Turns the JSON output of bench_extraction into the Markdown table of
+reference_timings.md and a log-log plot of time against vertex count.
+
+    timings_table.py TIMINGS.json PLOT.png [PEAK_KB]
+"""
+import json
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+STAGES = ["s_smooth_normals", "s_reconstruct_base", "s_heights", "s_refine"]
+REFERENCES = [("LaplacianLDLT", "LDLT of L"), ("FairKnownRegion", "PMP::fair, known region"),
+              ("SmoothShapeStep", "PMP::smooth_shape, 1 step")]
+
+
+def main():
+    data = json.load(open(sys.argv[1]))
+    runs = {}
+    for b in data["benchmarks"]:
+        name, side = b["name"].split("/")[0][3:], int(b["name"].split("/")[1])
+        seconds = b["real_time"] * {"s": 1., "ms": 1e-3, "us": 1e-6, "ns": 1e-9}[b["time_unit"]]
+        runs.setdefault(side, {})[name] = (seconds, b)
+    sides = sorted(runs)
+    print("| vertices | extraction | smooth normals | base | heights | refine | LDLT of L | fair, known region "
+          "| smooth_shape step | extraction / LDLT | extraction / fair |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for side in sides:
+        r = runs[side]
+        ext, b = r["Extraction"]
+        row = ["{:,}".format(int(b["vertices"])), "%.3f s" % ext]
+        row += ["%.3f s" % b[s] for s in STAGES]
+        row += ["%.3f s" % r[k][0] if k in r else "-" for k, _ in REFERENCES]
+        row += ["%.2fx" % (ext / r[k][0]) if k in r else "-" for k in ("LaplacianLDLT", "FairKnownRegion")]
+        print("| " + " | ".join(row) + " |")
+    if len(sides) >= 2 and all("Extraction" in runs[s] for s in sides[-2:]):
+        a, b = (runs[s]["Extraction"][0] for s in sides[-2:])
+        print("\nGrowth of the extraction from %s to %s vertices: %.2fx" %
+              tuple(["{:,}".format(int(runs[s]["Extraction"][1]["vertices"])) for s in sides[-2:]] + [b / a]))
+    if len(sys.argv) > 3:
+        print("\nPeak resident memory of the extraction run at the largest size: %.0f MB" % (int(sys.argv[3]) / 1024.))
+
+    plt.figure(figsize=(6.4, 4.2))
+    for key, label in [("Extraction", "extraction (whole pipeline)")] + REFERENCES:
+        xs = [runs[s][key][1]["vertices"] for s in sides if key in runs[s]]
+        ys = [runs[s][key][0] for s in sides if key in runs[s]]
+        plt.loglog(xs, ys, marker="o", label=label)
+    plt.xlabel("vertices")
+    plt.ylabel("seconds")
+    plt.grid(True, which="both", alpha=0.3)
+    plt.legend()
+    plt.tight_layout()
+    plt.savefig(sys.argv[2], dpi=110)
+
+
+if __name__ == "__main__":
+    main()
