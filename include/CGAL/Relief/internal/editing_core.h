@@ -940,8 +940,8 @@ inline bool stitch_loops(const std::vector<std::size_t>& inner, const std::vecto
 /// rings that moved with the relief) is solved with the graph Laplacian of the
 /// stitched mesh: the moved patch's Laplacian coordinates as target inside, a
 /// membrane on the outline, the relief and the background as boundary conditions.
-inline Move_status compose(const Mesh_arrays& m, const Base_locator& base, const Moving_patch& patch, const std::vector<char>& relief, int margin,
-                           Composed_mesh& out)
+inline Move_status compose(const Mesh_arrays& m, const Base_locator& base, const Moving_patch& patch,
+                           const std::vector<char>& relief, int margin, Composed_mesh& out)
 {
   const std::vector<std::array<long, 3> >& nb = base.neighbours();
   Move_status status;

@@ -120,17 +120,17 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
   const std::size_t n = m.number_of_vertices();
   const std::vector<Vec3> normals = vertex_normals(m, m.points);
   std::vector<Vec3> smoothed_normals;
-  Sparse own;
-  if(precomputed_smoothed != nullptr && bilaplacian != nullptr)
+  const bool precomputed = precomputed_smoothed != nullptr && bilaplacian != nullptr;
+  const Sparse own = precomputed ? Sparse() : internal::bilaplacian(m);
+  const Sparse& A = precomputed ? *bilaplacian : own;
+  if(precomputed)
     smoothed_normals = *precomputed_smoothed;
   else
   {
-    own = internal::bilaplacian(m);
-    out.status = smoothed_surface_normals(m, scale, solver, smoothed_normals, &own);
+    out.status = smoothed_surface_normals(m, scale, solver, smoothed_normals, &A);
     if(!out.status.success)
       return out;
   }
-  const Sparse& A = (precomputed_smoothed != nullptr && bilaplacian != nullptr) ? *bilaplacian : own;
 
   std::vector<char> reliable = normals_agreeing(m, normals, smoothed_normals, reliable_cosine);
   if(forced_unreliable != nullptr)
@@ -380,11 +380,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     return status;
   }
   // L^T L depends on the connectivity only: callers that fill repeatedly pass it in
-  Sparse own;
-  if(bilaplacian == nullptr)
-  {
-    own = internal::bilaplacian(m);
-  }
+  const Sparse own = bilaplacian == nullptr ? internal::bilaplacian(m) : Sparse();
   const Sparse& A = bilaplacian != nullptr ? *bilaplacian : own;
   if(fill_positions)
   {

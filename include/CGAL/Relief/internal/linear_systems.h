@@ -199,9 +199,15 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
     if(slot[std::size_t(i)] >= 0)
       rhs.row(slot[std::size_t(i)]) = B.row(i);
   // The free block, column by column: the free indices keep the order of the
-  // vertices, so its entries come sorted and are appended in place.
+  // vertices, so its entries come sorted and are appended in place (counted
+  // first: a small region of a large mesh must not reserve the whole matrix).
+  Eigen::Index free_entries = 0;
+  for(Eigen::Index c = 0; c < A.outerSize(); ++c)
+    if(slot[std::size_t(c)] >= 0)
+      for(Sparse::InnerIterator it(A, c); it; ++it)
+        free_entries += slot[std::size_t(it.row())] >= 0;
   Sparse free_block(nf, nf);
-  free_block.reserve(A.nonZeros());
+  free_block.reserve(free_entries);
   for(Eigen::Index c = 0; c < A.outerSize(); ++c)
   {
     const Eigen::Index sc = slot[std::size_t(c)];
