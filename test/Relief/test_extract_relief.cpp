@@ -313,7 +313,9 @@ TEST(ScanInput, NoReliefIsAValidAnswer)
   for(const RS::Case& c : {scan_case(RS::Base::plane, RS::Shape::none, 0., false, 0.),
                            scan_case(RS::Base::plane, RS::Shape::none, 0., false, 0.03),
                            scan_case(RS::Base::saddle, RS::Shape::none, 0.15, true, 0.),
-                           scan_case(RS::Base::closed_sphere, RS::Shape::none, 0., false, 0.)})
+                           scan_case(RS::Base::closed_sphere, RS::Shape::none, 0., false, 0.),
+                           // the refill's region must not swallow a closed part chasing the noise
+                           scan_case(RS::Base::closed_sphere, RS::Shape::none, 0., false, 0.03)})
   {
     const Scan_quality q = run_scan_case(c);
     EXPECT_EQ(q.result.number_of_relief_vertices, 0u) << c.label();

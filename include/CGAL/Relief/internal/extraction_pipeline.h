@@ -193,6 +193,16 @@ inline void add_warnings(const Mesh_arrays& m, Extraction_output& out)
                            "% of the surface: there is no clear base, the background may be relief too");
 }
 
+/// The vertices that a fill of `region` keeps where they are.
+inline std::vector<char> pinned_outside(const Mesh_arrays& m, const std::vector<char>& region,
+                                        const std::vector<char>& fixed)
+{
+  std::vector<char> pinned(m.number_of_vertices(), 1);
+  for(std::size_t i = 0; i < pinned.size(); ++i)
+    pinned[i] = !region[i] || fixed[i] || m.valence(i) == 0;
+  return pinned;
+}
+
 template <typename Solver>
 Extraction_output extract_core(const Mesh_arrays& input, const Extraction_options& opt, Solver& solver,
                                const Progress& progress = Progress())
@@ -372,13 +382,21 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     }
     std::vector<char> grown = dilate(m, seg.relief, rings);
     std::vector<char> grown_rim = dilate(m, rim_seeds, 2 * rings);
+    std::vector<char> next_region = region;
     bool changed = false;
     for(std::size_t i = 0; i < n; ++i)
       if(!region[i] && !fixed[i] && (grown[i] || grown_rim[i]))
       {
-        region[i] = 1;
+        next_region[i] = 1;
         changed = true;
       }
+    // A region that would cover a whole closed part leaves nothing to anchor
+    // its fill: the growth chases the fill's own error or the noise, not a
+    // relief's foot, so the region stays as it is.
+    if(changed && !every_free_component_is_anchored(m, pinned_outside(m, next_region, fixed)))
+      changed = false;
+    if(changed)
+      region.swap(next_region);
     if(changed)
       filled_normals.resize(0, 3);
     if(final_round)
