@@ -396,9 +396,10 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     if(changed && !every_free_component_is_anchored(m, pinned_outside(m, next_region, fixed)))
       changed = false;
     if(changed)
+    {
       region.swap(next_region);
-    if(changed)
       filled_normals.resize(0, 3);
+    }
     if(final_round)
       break;
     if(!changed)
