@@ -334,6 +334,17 @@ inline std::vector<char> base_anchors(const Mesh_arrays& m, const std::vector<ch
   return anchors;
 }
 
+/// The vertices that a fill of `region` keeps where they are: those outside
+/// it, those that never move, and isolated ones.
+inline std::vector<char> pinned_outside(const Mesh_arrays& m, const std::vector<char>& region,
+                                        const std::vector<char>& never_moves)
+{
+  std::vector<char> pinned(m.number_of_vertices(), 1);
+  for(std::size_t i = 0; i < pinned.size(); ++i)
+    pinned[i] = !region[i] || never_moves[i] || m.valence(i) == 0;
+  return pinned;
+}
+
 /// Replaces the base inside `region` by a surface that continues the base
 /// around it. The normals are filled first: inside the region they minimise
 /// ||L N||^2 with the normals around it fixed (eq. (3) with the region as the
@@ -368,10 +379,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
 {
   const std::size_t n = m.number_of_vertices();
   const std::vector<char>& never_moves = fixed != nullptr ? *fixed : m.on_border;
-  std::vector<char> pinned(n, 1);
-  for(std::size_t i = 0; i < n; ++i)
-    if(region[i] && !never_moves[i] && m.valence(i) > 0)
-      pinned[i] = 0;
+  std::vector<char> pinned = pinned_outside(m, region, never_moves);
   Solve_status status;
   if(!every_free_component_is_anchored(m, pinned))
   {

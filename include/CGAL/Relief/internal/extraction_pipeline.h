@@ -193,16 +193,6 @@ inline void add_warnings(const Mesh_arrays& m, Extraction_output& out)
                            "% of the surface: there is no clear base, the background may be relief too");
 }
 
-/// The vertices that a fill of `region` keeps where they are.
-inline std::vector<char> pinned_outside(const Mesh_arrays& m, const std::vector<char>& region,
-                                        const std::vector<char>& fixed)
-{
-  std::vector<char> pinned(m.number_of_vertices(), 1);
-  for(std::size_t i = 0; i < pinned.size(); ++i)
-    pinned[i] = !region[i] || fixed[i] || m.valence(i) == 0;
-  return pinned;
-}
-
 template <typename Solver>
 Extraction_output extract_core(const Mesh_arrays& input, const Extraction_options& opt, Solver& solver,
                                const Progress& progress = Progress())
