@@ -37,6 +37,22 @@ if(RELIEF_USE_TBB)
     message(STATUS "TBB not found: the editing steps run on one core")
   endif()
 endif()
+# CHOLMOD (libsuitesparse-dev) factors the large systems of the extraction; optional,
+# Eigen's SimplicialLDLT otherwise. With OpenBLAS (libopenblas0-pthread) its supernodal
+# blocks run on every core.
+option(RELIEF_USE_CHOLMOD "Use CHOLMOD for the sparse factorizations (libsuitesparse-dev)" ON)
+if(RELIEF_USE_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+  if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+    message(STATUS "CHOLMOD: ${CHOLMOD_LIBRARY}")
+    target_include_directories(CGAL_Relief INTERFACE ${CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(CGAL_Relief INTERFACE ${CHOLMOD_LIBRARY})
+    target_compile_definitions(CGAL_Relief INTERFACE CGAL_RELIEF_USE_CHOLMOD)
+  else()
+    message(STATUS "CHOLMOD not found: the factorizations use Eigen's SimplicialLDLT")
+  endif()
+endif()
 target_compile_features(CGAL_Relief INTERFACE cxx_std_17)
 
 install(DIRECTORY include/CGAL DESTINATION include)

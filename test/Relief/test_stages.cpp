@@ -299,3 +299,68 @@ TEST(Stages, RejectDegenerateGeometry)
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.message.find("zero area"), std::string::npos) << r.message;
 }
+
+namespace {
+
+// L^T L + w I of the 5-point Laplacian on a k x k grid: the shape of eq. (1)
+CGAL::Relief::internal::Sparse grid_bilaplacian(int k, double w)
+{
+  using Sparse = CGAL::Relief::internal::Sparse;
+  std::vector<Eigen::Triplet<double> > t;
+  for(int i = 0; i < k; ++i)
+    for(int j = 0; j < k; ++j)
+    {
+      const int r = i * k + j;
+      t.emplace_back(r, r, 4.);
+      if(i > 0) t.emplace_back(r, r - k, -1.);
+      if(i + 1 < k) t.emplace_back(r, r + k, -1.);
+      if(j > 0) t.emplace_back(r, r - 1, -1.);
+      if(j + 1 < k) t.emplace_back(r, r + 1, -1.);
+    }
+  Sparse L(k * k, k * k);
+  L.setFromTriplets(t.begin(), t.end());
+  Sparse I(k * k, k * k);
+  I.setIdentity();
+  return Sparse(Sparse(L.transpose()) * L + w * I);
+}
+
+} // namespace
+
+TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
+{
+#if !defined(CGAL_RELIEF_USE_CHOLMOD)
+  GTEST_SKIP() << "built without CHOLMOD: the default solver is SimplicialLDLT itself";
+#else
+  namespace RI = CGAL::Relief::internal;
+  using Solver = RI::Cholmod_solver;
+  const RI::Sparse A = grid_bilaplacian(30, 1e-3), A2 = grid_bilaplacian(30, 0.5), B = grid_bilaplacian(24, 1e-2);
+  auto check = [](Solver& solver, const RI::Sparse& M, bool expect_cholmod) {
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(M.rows(), -1., 2.);
+    double d = 0.;
+    ASSERT_TRUE(solver.factor(Solver::Matrix(M), d));
+    EXPECT_EQ(solver.used_cholmod(), expect_cholmod);
+    Solver::Vector x(std::size_t(M.rows())), rhs(std::size_t(M.rows()));
+    for(Eigen::Index i = 0; i < M.rows(); ++i)
+      rhs.set(std::size_t(i), b(i));
+    ASSERT_TRUE(solver.linear_solver(rhs, x));
+    const Eigen::VectorXd ref = Eigen::SimplicialLDLT<RI::Sparse>(M).solve(b);
+    EXPECT_LT((Eigen::VectorXd(x) - ref).norm(), 1e-9 * ref.norm());
+  };
+  Solver large(0); // every system is large enough for CHOLMOD
+  check(large, A, true);
+  check(large, A2, true); // same pattern: the analysis is reused with the new values
+  check(large, B, true);  // another pattern: analysed anew
+  Solver small;           // the default threshold: these go to SimplicialLDLT
+  check(small, A, false);
+
+  // not positive definite: a clear failure, no solution
+  const RI::Sparse N = -A;
+  for(Solver* s : {&large, &small})
+  {
+    double d = 0.;
+    EXPECT_FALSE(s->factor(Solver::Matrix(N), d));
+    Solver::Vector x(std::size_t(N.rows())), rhs(std::size_t(N.rows()));
+    EXPECT_FALSE(s->linear_solver(rhs, x));
+  }
+#endif
+}

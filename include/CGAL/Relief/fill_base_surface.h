@@ -32,7 +32,7 @@ namespace Relief {
 /// @param np optional named parameters among:
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{sparse_linear_solver}
-///     \cgalParamDefault{`CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<...>>`}
+///     \cgalParamDefault{CHOLMOD (`Eigen::CholmodDecomposition`) when `CGAL_RELIEF_USE_CHOLMOD` is defined (the CMake target defines it when CHOLMOD is found), else `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<...>>`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///

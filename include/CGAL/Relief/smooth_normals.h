@@ -67,7 +67,7 @@ struct Normal_smoothing_result : Stage_result
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{sparse_linear_solver}
 ///     \cgalParamDescription{solver for the symmetric positive definite systems}
-///     \cgalParamDefault{`CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<...>>`}
+///     \cgalParamDefault{CHOLMOD (`Eigen::CholmodDecomposition`) when `CGAL_RELIEF_USE_CHOLMOD` is defined (the CMake target defines it when CHOLMOD is found), else `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<...>>`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///

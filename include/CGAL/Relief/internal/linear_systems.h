@@ -15,8 +15,12 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#if defined(CGAL_RELIEF_USE_CHOLMOD)
+#include <Eigen/CholmodSupport>
+#endif
 
 #include <algorithm>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -26,8 +30,124 @@ namespace Relief {
 namespace internal {
 
 using Sparse = Eigen::SparseMatrix<double>;
+
+#if defined(CGAL_RELIEF_USE_CHOLMOD)
+/// A model of `SparseLinearAlgebraTraits_d` (the part `solve_pinned` uses) that
+/// factors large systems with CHOLMOD and small ones with Eigen's
+/// `SimplicialLDLT`. CHOLMOD's supernodes turn a large factorization into dense
+/// BLAS blocks: 1.6x faster than `SimplicialLDLT` on the smoothing's bilaplacian
+/// at 60K vertices (1.2M nonzeros), 6x at 250K; below a million nonzeros its
+/// analysis and workspace cost as much as they save or more (measured on every
+/// system of the extraction). CHOLMOD picks supernodal or simplicial by its own
+/// rule; one fill-reducing ordering is computed, not CHOLMOD's default of
+/// several: AMD, whose analysis is cheap, up to half a million unknowns, METIS
+/// beyond, where its smaller factor is worth its slower analysis (the
+/// bilaplacian at a million vertices: equal total time, 1.35 GB of factor
+/// against 1.9 GB). A matrix with the pattern of the previous one reuses its
+/// analysis (the detail-scale search refactors one pattern with other weights).
+/// Copies share the factorization, as with `CGAL::Eigen_solver_traits`.
+class Cholmod_solver
+{
+public:
+  using Matrix = CGAL::Eigen_sparse_matrix<double>;
+  using Vector = CGAL::Eigen_vector<double>;
+  using NT = double;
+  static constexpr Eigen::Index nested_dissection_from = 500000;
+
+  /// Systems with at least `cholmod_from_nonzeros` nonzeros go to CHOLMOD.
+  explicit Cholmod_solver(Eigen::Index cholmod_from_nonzeros = 1000000)
+    : m_state(std::make_shared<State>()), m_cholmod_from(cholmod_from_nonzeros)
+  {}
+
+  /// Whether the last successful factorization was CHOLMOD's.
+  bool used_cholmod() const { return m_state->factored && m_state->cholmod != nullptr; }
+
+  bool factor(const Matrix& A, NT& D)
+  {
+    D = 1.;
+    State& s = *m_state;
+    const Matrix::EigenType& M = A.eigen_object();
+    s.factored = false;
+    // one factor held at a time: the previous one's memory goes back first
+    if(M.nonZeros() < m_cholmod_from)
+    {
+      s.cholmod.reset();
+      s.ldlt = std::make_unique<Eigen::SimplicialLDLT<Matrix::EigenType> >(M);
+      // LDL^T also factors indefinite matrices; the systems here must be definite
+      s.factored = s.ldlt->info() == Eigen::Success && (s.ldlt->vectorD().array() > 0.).all();
+      return s.factored;
+    }
+    s.ldlt.reset();
+    if(!s.cholmod || !same_pattern(M))
+    {
+      s.cholmod.reset();
+      s.cholmod = std::make_unique<Eigen::CholmodDecomposition<Matrix::EigenType> >();
+      s.cholmod->setMode(Eigen::CholmodAuto);
+      cholmod_common& c = s.cholmod->cholmod();
+      c.nmethods = 1;
+      c.postorder = 1;
+      c.print = 0; // failures are reported by the caller
+      c.method[0].ordering = M.rows() >= nested_dissection_from ? CHOLMOD_METIS : CHOLMOD_AMD;
+      s.cholmod->analyzePattern(M);
+      // a CHOLMOD built without METIS says so only when asked for it
+      if(s.cholmod->info() != Eigen::Success && c.status == CHOLMOD_NOT_INSTALLED)
+      {
+        c.method[0].ordering = CHOLMOD_AMD;
+        s.cholmod->analyzePattern(M);
+      }
+      if(s.cholmod->info() != Eigen::Success)
+      {
+        s.cholmod.reset();
+        return false;
+      }
+      s.outer.assign(M.outerIndexPtr(), M.outerIndexPtr() + M.outerSize() + 1);
+      s.inner.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
+    }
+    s.cholmod->factorize(M);
+    s.factored = s.cholmod->info() == Eigen::Success;
+    return s.factored;
+  }
+
+  bool linear_solver(const Vector& B, Vector& X)
+  {
+    State& s = *m_state;
+    if(!s.factored)
+      return false;
+    if(s.cholmod)
+    {
+      X = s.cholmod->solve(B);
+      return s.cholmod->info() == Eigen::Success;
+    }
+    X = s.ldlt->solve(B);
+    return s.ldlt->info() == Eigen::Success;
+  }
+
+private:
+  struct State
+  {
+    std::unique_ptr<Eigen::SimplicialLDLT<Matrix::EigenType> > ldlt;
+    std::unique_ptr<Eigen::CholmodDecomposition<Matrix::EigenType> > cholmod;
+    std::vector<Matrix::EigenType::StorageIndex> outer, inner; // the pattern CHOLMOD analysed
+    bool factored = false;
+  };
+
+  bool same_pattern(const Matrix::EigenType& M) const
+  {
+    const State& s = *m_state;
+    return M.isCompressed() && M.rows() + 1 == Eigen::Index(s.outer.size()) &&
+           M.nonZeros() == Eigen::Index(s.inner.size()) &&
+           std::equal(s.outer.begin(), s.outer.end(), M.outerIndexPtr()) &&
+           std::equal(s.inner.begin(), s.inner.end(), M.innerIndexPtr());
+  }
+
+  std::shared_ptr<State> m_state;
+  Eigen::Index m_cholmod_from;
+};
+using Default_solver = Cholmod_solver;
+#else
 using Default_solver =
   CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> >;
+#endif
 
 /// Uniform Laplacian normalised by valence, (L x)_i = x_i - mean of the 1-ring.
 /// Dimensionless, so a system built on it does not depend on the mesh's units.
