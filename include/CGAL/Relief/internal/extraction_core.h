@@ -74,9 +74,10 @@ Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver
   // normal variation over a 1-ring (valence 6) of a surface bent at radius `scale`
   const double base_variation = 6. * std::pow(h / scale, 2);
   std::vector<char> pinned(n, 0);
-  Sparse A = bilaplacian != nullptr ? *bilaplacian : internal::bilaplacian(m);
+  const Sparse own = bilaplacian != nullptr ? Sparse() : internal::bilaplacian(m);
+  const Sparse& A = bilaplacian != nullptr ? *bilaplacian : own;
   Eigen::MatrixXd X = to_matrix(m.points), B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
-  std::vector<Eigen::Triplet<double> > diag;
+  std::vector<double> weight(n, 0.);
   for(std::size_t i = 0; i < n; ++i)
   {
     if(m.on_border[i] || m.valence(i) == 0)
@@ -88,13 +89,10 @@ Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver
     for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
       variation += (normals[m.ring[k]] - normals[i]).squaredNorm();
     const double alpha = cutoff * base_variation / (base_variation + variation);
-    diag.emplace_back(int(i), int(i), alpha);
+    weight[i] = alpha;
     B.row(Eigen::Index(i)) = alpha * X.row(Eigen::Index(i));
   }
-  Sparse D(static_cast<int>(n), static_cast<int>(n));
-  D.setFromTriplets(diag.begin(), diag.end());
-  A += D;
-  const Solve_status status = solve_pinned(A, B, pinned, X, solver);
+  const Solve_status status = solve_pinned(A, B, pinned, X, solver, &weight);
   if(status.success)
     smoothed_normals = vertex_normals(m, to_points(X));
   return status;
@@ -247,17 +245,14 @@ Solve_status low_pass_positions(const Mesh_arrays& m, double scale, std::vector<
   const std::size_t n = m.number_of_vertices();
   const double alpha = std::pow(pi * m.mean_edge_length / scale, 4);
   std::vector<char> pinned(n, 0);
-  std::vector<Eigen::Triplet<double> > diag;
   Eigen::MatrixXd X = to_matrix(m.points), B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
   for(std::size_t i = 0; i < n; ++i)
   {
     pinned[i] = m.on_border[i] || m.valence(i) == 0;
-    diag.emplace_back(int(i), int(i), alpha);
     B.row(Eigen::Index(i)) = alpha * X.row(Eigen::Index(i));
   }
-  Sparse D(static_cast<int>(n), static_cast<int>(n));
-  D.setFromTriplets(diag.begin(), diag.end());
-  const Solve_status status = solve_pinned(Sparse(bilaplacian + D), B, pinned, X, solver);
+  const std::vector<double> weight(n, alpha);
+  const Solve_status status = solve_pinned(bilaplacian, B, pinned, X, solver, &weight);
   if(status.success)
     filtered = to_points(X);
   return status;

@@ -40,11 +40,12 @@ using Sparse = Eigen::SparseMatrix<double>;
 /// analysis and workspace cost as much as they save or more (measured on every
 /// system of the extraction). CHOLMOD picks supernodal or simplicial by its own
 /// rule; one fill-reducing ordering is computed, not CHOLMOD's default of
-/// several: AMD, whose analysis is cheap, up to half a million unknowns, METIS
+/// several: AMD, whose analysis is cheap, below ten million nonzeros; METIS
 /// beyond, where its smaller factor is worth its slower analysis (the
-/// bilaplacian at a million vertices: equal total time, 1.35 GB of factor
-/// against 1.9 GB). A matrix with the pattern of the previous one reuses its
-/// analysis (the detail-scale search refactors one pattern with other weights).
+/// bilaplacian at a million vertices, 19M nonzeros: equal total time, 1.35 GB of
+/// factor against 1.9 GB; the Laplacian there, 7M nonzeros: 12.2 s against 8.1 s).
+/// A matrix with the pattern of the previous one reuses its analysis (the
+/// detail-scale search refactors one pattern with other weights).
 /// Copies share the factorization, as with `CGAL::Eigen_solver_traits`.
 class Cholmod_solver
 {
@@ -52,7 +53,7 @@ public:
   using Matrix = CGAL::Eigen_sparse_matrix<double>;
   using Vector = CGAL::Eigen_vector<double>;
   using NT = double;
-  static constexpr Eigen::Index nested_dissection_from = 500000;
+  static constexpr Eigen::Index nested_dissection_from = 10000000;
 
   /// Systems with at least `cholmod_from_nonzeros` nonzeros go to CHOLMOD.
   explicit Cholmod_solver(Eigen::Index cholmod_from_nonzeros = 1000000)
@@ -87,7 +88,7 @@ public:
       c.nmethods = 1;
       c.postorder = 1;
       c.print = 0; // failures are reported by the caller
-      c.method[0].ordering = M.rows() >= nested_dissection_from ? CHOLMOD_METIS : CHOLMOD_AMD;
+      c.method[0].ordering = M.nonZeros() >= nested_dissection_from ? CHOLMOD_METIS : CHOLMOD_AMD;
       s.cholmod->analyzePattern(M);
       // a CHOLMOD built without METIS says so only when asked for it
       if(s.cholmod->info() != Eigen::Success && c.status == CHOLMOD_NOT_INSTALLED)
@@ -296,11 +297,13 @@ struct Solve_status
   std::string reason;
 };
 
-/// Solves A X = B for the free rows of the n x 3 unknown X, the pinned rows of X
-/// being given. A must be symmetric positive definite on the free unknowns.
+/// Solves (A + diag(d)) X = B for the free rows of the n x 3 unknown X, the
+/// pinned rows of X being given; `diagonal` (d, n values, none when null) is
+/// added to the free block as it is built, so that a large A is not copied to
+/// add it. A + diag(d) must be symmetric positive definite on the free unknowns.
 template <typename Solver>
 Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::vector<char>& pinned,
-                          Eigen::MatrixXd& X, Solver& solver)
+                          Eigen::MatrixXd& X, Solver& solver, const std::vector<double>* diagonal = nullptr)
 {
   Solve_status status;
   const Eigen::Index n = A.rows();
@@ -326,11 +329,15 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
     if(slot[std::size_t(c)] >= 0)
       for(Sparse::InnerIterator it(A, c); it; ++it)
         free_entries += slot[std::size_t(it.row())] >= 0;
+  if(diagonal != nullptr)
+    free_entries += nf; // at most one more entry per column, where A stores no diagonal
   Sparse free_block(nf, nf);
   free_block.reserve(free_entries);
   for(Eigen::Index c = 0; c < A.outerSize(); ++c)
   {
     const Eigen::Index sc = slot[std::size_t(c)];
+    const double d = (sc >= 0 && diagonal != nullptr) ? (*diagonal)[std::size_t(c)] : 0.;
+    bool diagonal_placed = d == 0.;
     if(sc >= 0)
       free_block.startVec(sc);
     for(Sparse::InnerIterator it(A, c); it; ++it)
@@ -338,14 +345,29 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
       const Eigen::Index sr = slot[std::size_t(it.row())];
       if(sr < 0)
         continue;
-      if(sc >= 0)
-        free_block.insertBack(sr, sc) = it.value();
-      else
+      if(sc < 0)
+      {
         rhs.row(sr) -= it.value() * X.row(c);
+        continue;
+      }
+      if(!diagonal_placed && sr >= sc)
+      {
+        diagonal_placed = true;
+        if(sr == sc)
+        {
+          free_block.insertBack(sr, sc) = it.value() + d;
+          continue;
+        }
+        free_block.insertBack(sc, sc) = d;
+      }
+      free_block.insertBack(sr, sc) = it.value();
     }
+    if(!diagonal_placed)
+      free_block.insertBack(sc, sc) = d;
   }
   free_block.finalize();
   Matrix M = make_solver_matrix<Matrix>(free_block);
+  Sparse().swap(free_block); // M holds its copy: one matrix less at the factorization's peak
 
   typename Solver::NT D;
   if(!solver.factor(M, D))
