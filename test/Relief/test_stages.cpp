@@ -364,3 +364,34 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
   }
 #endif
 }
+
+TEST(DefaultSolver, PinnedSolveAddsTheDiagonalAsTheSumWould)
+{
+  namespace RI = CGAL::Relief::internal;
+  // a grid bilaplacian whose stored diagonal is dropped on a few rows, to place the
+  // added weight where A has no entry as well as where it has one
+  RI::Sparse A = grid_bilaplacian(12, 0.);
+  for(int r : {5, 40, 77})
+    A.coeffRef(r, r) = 0.;
+  A.prune(0.);
+  const Eigen::Index n = A.rows();
+  std::vector<double> d(static_cast<std::size_t>(n));
+  std::vector<char> pinned(std::size_t(n), 0);
+  for(Eigen::Index i = 0; i < n; ++i)
+  {
+    d[std::size_t(i)] = 20. + 0.01 * double(i % 7); // keeps A + diag(d) definite
+    pinned[std::size_t(i)] = i % 11 == 0;
+  }
+  RI::Sparse D(n, n);
+  for(Eigen::Index i = 0; i < n; ++i)
+    D.insert(i, i) = d[std::size_t(i)];
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Random(n, 3);
+  const Eigen::MatrixXd X0 = Eigen::MatrixXd::Random(n, 3);
+  Eigen::MatrixXd with_sum = X0, with_diagonal = X0;
+  RI::Default_solver s1, s2;
+  ASSERT_TRUE(RI::solve_pinned(RI::Sparse(A + D), B, pinned, with_sum, s1).success);
+  ASSERT_TRUE(RI::solve_pinned(A, B, pinned, with_diagonal, s2, &d).success);
+  EXPECT_LT((with_sum - with_diagonal).norm(), 1e-12 * with_sum.norm());
+  for(Eigen::Index i = 0; i < n; i += 11)
+    EXPECT_EQ(with_diagonal.row(i), X0.row(i)) << "pinned row " << i << " moved";
+}
