@@ -391,17 +391,16 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     Eigen::MatrixXd B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
     if(data_weight > 0.)
     {
-      std::vector<Eigen::Triplet<double> > diag;
+      // the weights go to the free block as it is built: A may be the whole mesh's bilaplacian
+      std::vector<double> weight(n, 0.);
       for(std::size_t i = 0; i < n; ++i)
         if(pinned[i] && !never_moves[i] && m.valence(i) > 0)
         {
           pinned[i] = 0;
-          diag.emplace_back(int(i), int(i), data_weight);
+          weight[i] = data_weight;
           B.row(Eigen::Index(i)) = data_weight * X.row(Eigen::Index(i));
         }
-      Sparse D(static_cast<int>(n), static_cast<int>(n));
-      D.setFromTriplets(diag.begin(), diag.end());
-      status = solve_pinned(Sparse(A + D), B, pinned, X, solver);
+      status = solve_pinned(A, B, pinned, X, solver, &weight);
     }
     else if(filled_normals != nullptr)
     {
