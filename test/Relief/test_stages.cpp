@@ -395,3 +395,29 @@ TEST(DefaultSolver, PinnedSolveAddsTheDiagonalAsTheSumWould)
   for(Eigen::Index i = 0; i < n; i += 11)
     EXPECT_EQ(with_diagonal.row(i), X0.row(i)) << "pinned row " << i << " moved";
 }
+
+TEST(DefaultSolver, PinnedSolveOnTheLowerTriangleEqualsTheFullSolve)
+{
+  namespace RI = CGAL::Relief::internal;
+  using Eigen_matrix = CGAL::Eigen_sparse_matrix<double>::EigenType;
+  // reads the upper triangle only: solve_pinned must hand it the whole matrix
+  using Upper_solver = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen_matrix, Eigen::Upper> >;
+  static_assert(RI::Reads_lower_triangle<RI::Default_solver>::value, "the default solver reads one triangle");
+  static_assert(!RI::Reads_lower_triangle<Upper_solver>::value, "a solver not named reads the whole matrix");
+  const RI::Sparse A = grid_bilaplacian(16, 1e-3);
+  const Eigen::Index n = A.rows();
+  std::vector<char> pinned(std::size_t(n), 0);
+  std::vector<double> d(std::size_t(n), 0.);
+  for(Eigen::Index i = 0; i < n; ++i)
+  {
+    pinned[std::size_t(i)] = i % 13 == 0 || i < 16; // scattered and one whole side
+    d[std::size_t(i)] = 0.05 * double(i % 5);
+  }
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Random(n, 3), X0 = Eigen::MatrixXd::Random(n, 3);
+  Eigen::MatrixXd lower = X0, full = X0;
+  RI::Default_solver s1;
+  Upper_solver s2;
+  ASSERT_TRUE(RI::solve_pinned(A, B, pinned, lower, s1, &d).success);
+  ASSERT_TRUE(RI::solve_pinned(A, B, pinned, full, s2, &d).success);
+  EXPECT_LT((lower - full).norm(), 1e-10 * full.norm());
+}

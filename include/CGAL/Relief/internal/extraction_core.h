@@ -482,11 +482,12 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
     face_of.push_back(f);
   }
   Tree tree(triangles.begin(), triangles.end());
+  // built here, not on the first query: the queries below run in parallel
+  tree.build();
   tree.accelerate_distance_queries();
-  for(std::size_t i = 0; i < n; ++i)
-  {
+  for_each_index(n, [&](std::size_t i) {
     if(m.valence(i) == 0 || (changed != nullptr && !(*changed)[i]))
-      continue;
+      return;
     const auto hit = tree.closest_point_and_primitive(P(m.points[i]));
     const Vec3 c(hit.first.x(), hit.first.y(), hit.first.z());
     const std::size_t f = face_of[std::size_t(hit.second - triangles.cbegin())];
@@ -505,7 +506,7 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
     const Vec3 offset = m.points[i] - c;
     const double dist = offset.norm();
     h[i] = offset.dot(normal) >= 0. ? dist : -dist;
-  }
+  });
   return h;
 }
 

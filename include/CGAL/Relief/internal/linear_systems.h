@@ -232,6 +232,9 @@ inline Sparse bilaplacian(const Mesh_arrays& m)
       A.insertBack(j, i) = sum[std::size_t(j)];
   }
   A.finalize();
+  // the estimate is short on irregular meshes and the storage then doubled:
+  // give the surplus back, since this matrix lives through the whole extraction
+  A.data().squeeze();
   return A;
 }
 
@@ -291,6 +294,22 @@ Matrix make_solver_matrix(const Sparse& A)
   }
 }
 
+/// Whether a solver reads only the lower triangle of the symmetric matrices it
+/// factors: `solve_pinned` then stores only that half (half the memory of the
+/// largest matrix held beside the factor). False for any solver not named here.
+template <typename Solver>
+struct Reads_lower_triangle : std::false_type
+{};
+#if defined(CGAL_RELIEF_USE_CHOLMOD)
+template <>
+struct Reads_lower_triangle<Cholmod_solver> : std::true_type
+{};
+#endif
+template <typename EigenMatrix, typename Ordering>
+struct Reads_lower_triangle<CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<EigenMatrix, Eigen::Lower, Ordering> > >
+  : std::true_type
+{};
+
 struct Solve_status
 {
   bool success = true;
@@ -324,11 +343,12 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
   // The free block, column by column: the free indices keep the order of the
   // vertices, so its entries come sorted and are appended in place (counted
   // first: a small region of a large mesh must not reserve the whole matrix).
+  constexpr bool lower_only = Reads_lower_triangle<Solver>::value;
   Eigen::Index free_entries = 0;
   for(Eigen::Index c = 0; c < A.outerSize(); ++c)
     if(slot[std::size_t(c)] >= 0)
       for(Sparse::InnerIterator it(A, c); it; ++it)
-        free_entries += slot[std::size_t(it.row())] >= 0;
+        free_entries += slot[std::size_t(it.row())] >= (lower_only ? slot[std::size_t(c)] : 0);
   if(diagonal != nullptr)
     free_entries += nf; // at most one more entry per column, where A stores no diagonal
   Sparse free_block(nf, nf);
@@ -350,6 +370,8 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
         rhs.row(sr) -= it.value() * X.row(c);
         continue;
       }
+      if(lower_only && sr < sc)
+        continue;
       if(!diagonal_placed && sr >= sc)
       {
         diagonal_placed = true;

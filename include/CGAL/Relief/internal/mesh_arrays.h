@@ -16,6 +16,11 @@
 
 #include <Eigen/Core>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -29,6 +34,21 @@ namespace Relief {
 namespace internal {
 
 using Vec3 = Eigen::Vector3d;
+
+/// Runs f(0) ... f(n - 1), in parallel when CGAL is linked with TBB (the calls must be independent).
+template <typename F>
+void for_each_index(std::size_t n, const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for(std::size_t i = r.begin(); i != r.end(); ++i)
+      f(i);
+  });
+#else
+  for(std::size_t i = 0; i < n; ++i)
+    f(i);
+#endif
+}
 
 struct Mesh_arrays
 {
