@@ -352,6 +352,13 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
   check(large, B, true);  // another pattern: analysed anew
   Solver small;           // the default threshold: these go to SimplicialLDLT
   check(small, A, false);
+  // the threshold counts the whole matrix's entries, also when only its lower
+  // triangle is stored (as solve_pinned stores it for this solver)
+  Solver at_threshold(A.nonZeros());
+  check(at_threshold, A, true);
+  check(at_threshold, RI::Sparse(A.triangularView<Eigen::Lower>()), true);
+  Solver above_threshold(A.nonZeros() + 1);
+  check(above_threshold, RI::Sparse(A.triangularView<Eigen::Lower>()), false);
 
   // not positive definite: a clear failure, no solution
   const RI::Sparse N = -A;

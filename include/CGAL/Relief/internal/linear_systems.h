@@ -69,8 +69,9 @@ public:
     State& s = *m_state;
     const Matrix::EigenType& M = A.eigen_object();
     s.factored = false;
+    const Eigen::Index nonzeros = symmetric_nonzeros(M);
     // one factor held at a time: the previous one's memory goes back first
-    if(M.nonZeros() < m_cholmod_from)
+    if(nonzeros < m_cholmod_from)
     {
       s.cholmod.reset();
       s.ldlt = std::make_unique<Eigen::SimplicialLDLT<Matrix::EigenType> >(M);
@@ -88,7 +89,7 @@ public:
       c.nmethods = 1;
       c.postorder = 1;
       c.print = 0; // failures are reported by the caller
-      c.method[0].ordering = M.nonZeros() >= nested_dissection_from ? CHOLMOD_METIS : CHOLMOD_AMD;
+      c.method[0].ordering = nonzeros >= nested_dissection_from ? CHOLMOD_METIS : CHOLMOD_AMD;
       s.cholmod->analyzePattern(M);
       // a CHOLMOD built without METIS says so only when asked for it
       if(s.cholmod->info() != Eigen::Success && c.status == CHOLMOD_NOT_INSTALLED)
@@ -121,6 +122,21 @@ public:
     }
     X = s.ldlt->solve(B);
     return s.ldlt->info() == Eigen::Success;
+  }
+
+  /// The nonzeros of the whole symmetric matrix, whether M stores it whole or
+  /// only its lower triangle (as `solve_pinned` does for this solver): the
+  /// thresholds are in whole-matrix entries.
+  static Eigen::Index symmetric_nonzeros(const Matrix::EigenType& M)
+  {
+    Eigen::Index lower = 0, diagonal = 0;
+    for(Eigen::Index c = 0; c < M.outerSize(); ++c)
+      for(Matrix::EigenType::InnerIterator it(M, c); it; ++it)
+      {
+        lower += it.row() >= c;
+        diagonal += it.row() == c;
+      }
+    return 2 * lower - diagonal;
   }
 
 private:
