@@ -315,7 +315,10 @@ TEST(ScanInput, NoReliefIsAValidAnswer)
                            scan_case(RS::Base::saddle, RS::Shape::none, 0.15, true, 0.),
                            scan_case(RS::Base::closed_sphere, RS::Shape::none, 0., false, 0.),
                            // the refill's region must not swallow a closed part chasing the noise
-                           scan_case(RS::Base::closed_sphere, RS::Shape::none, 0., false, 0.03)})
+                           scan_case(RS::Base::closed_sphere, RS::Shape::none, 0., false, 0.03),
+                           // nor its rounds turn to the other side of the base, where the texture
+                           // left a spurious bump
+                           scan_case(RS::Base::closed_sphere, RS::Shape::none, 0.15, true, 0.)})
   {
     const Scan_quality q = run_scan_case(c);
     EXPECT_EQ(q.result.number_of_relief_vertices, 0u) << c.label();
@@ -326,13 +329,20 @@ TEST(ScanInput, NoReliefIsAValidAnswer)
 
 TEST(ScanInput, ReliefCutByTheBoundaryIsFoundAndWarnedAbout)
 {
-  const Scan_quality q = run_scan_case(scan_case(RS::Base::plane, RS::Shape::edge, 0., false, 0.));
-  EXPECT_GE(q.iou, 0.97);
-  ASSERT_EQ(q.result.components.size(), 1u);
-  EXPECT_TRUE(q.result.components[0].touches_boundary);
-  EXPECT_EQ(q.result.confidence, CGAL::Relief::Extraction_confidence::low);
-  ASSERT_FALSE(q.result.warnings.empty());
-  EXPECT_NE(q.result.warnings[0].find("boundary"), std::string::npos);
+  // On the cylinder the cut top is curved: no reliable normal on the boundary
+  // frees it, the first base is pinned to it, and the moat this leaves around
+  // the relief carries more height mass than the relief itself.
+  for(RS::Base b : {RS::Base::plane, RS::Base::cylinder})
+  {
+    const RS::Case c = scan_case(b, RS::Shape::edge, 0., false, 0.);
+    const Scan_quality q = run_scan_case(c);
+    EXPECT_GE(q.iou, 0.97) << c.label();
+    ASSERT_EQ(q.result.components.size(), 1u) << c.label();
+    EXPECT_TRUE(q.result.components[0].touches_boundary) << c.label();
+    EXPECT_EQ(q.result.confidence, CGAL::Relief::Extraction_confidence::low) << c.label();
+    ASSERT_FALSE(q.result.warnings.empty()) << c.label();
+    EXPECT_NE(q.result.warnings[0].find("boundary"), std::string::npos) << c.label();
+  }
 }
 
 TEST(ScanInput, HighReliefWithoutClearBaseHasLowConfidence)

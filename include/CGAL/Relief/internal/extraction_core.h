@@ -268,8 +268,13 @@ Solve_status low_pass_positions(const Mesh_arrays& m, double scale, std::vector<
 ///
 /// With `free_cut_reliefs` false the whole boundary anchors: over fine detail,
 /// the boundary's normals are noisy and a reliable vertex on it proves nothing.
+/// `anchored_off_background`, when given, receives the boundary vertices that
+/// anchor although they lie off the background patch (with `free_cut_reliefs`
+/// only): a relief cut by the boundary whose top is curved has no reliable
+/// vertex on the boundary, and only the segmentation can tell it.
 inline std::vector<char> base_anchors(const Mesh_arrays& m, const std::vector<char>& reliable, bool* closed_part = nullptr,
-                                      bool free_cut_reliefs = true)
+                                      bool free_cut_reliefs = true,
+                                      std::vector<char>* anchored_off_background = nullptr)
 {
   const std::size_t n = m.number_of_vertices();
   std::vector<char> all(n, 0);
@@ -310,6 +315,8 @@ inline std::vector<char> base_anchors(const Mesh_arrays& m, const std::vector<ch
   std::vector<char> anchors(n, 0);
   if(closed_part != nullptr)
     *closed_part = false;
+  if(anchored_off_background != nullptr)
+    anchored_off_background->assign(n, 0);
   for(std::size_t i = 0; i < n; ++i)
   {
     if(m.valence(i) == 0)
@@ -317,8 +324,12 @@ inline std::vector<char> base_anchors(const Mesh_arrays& m, const std::vector<ch
     const std::size_t p = std::size_t(part[i]);
     const bool in_patch = patch[i] != 0 && patch[i] == best[p];
     if(part_has_border[p])
+    {
       anchors[i] = m.on_border[i] &&
                    (!free_cut_reliefs || in_patch || !border_in_patch[p] || !run_is_relief[std::size_t(run[i])]);
+      if(anchored_off_background != nullptr && free_cut_reliefs && anchors[i] && !in_patch && border_in_patch[p])
+        (*anchored_off_background)[i] = 1;
+    }
     else
     {
       anchors[i] = in_patch;

@@ -129,6 +129,7 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
   for(std::size_t i = 0; i < n; ++i)
     if(c[i] > 0)
       top[std::size_t(c[i])] = std::max(top[std::size_t(c[i])], seg.orientation * heights[i]);
+  if(std::getenv("RELIEF_DEBUG")) { std::fprintf(stderr, "KSR has %d mean %g %g sigma %g %g sep %d top_level %g comps %d:", int(f.has_relief_component), f.mean[0], f.mean[1], f.sigma[0], f.sigma[1], int(separated), top_level, count); for(int k=1;k<=count && k < 8;++k) std::fprintf(stderr, " %g", top[k]); std::fprintf(stderr, "\n"); }
   seg.number_of_relief = 0;
   for(std::size_t i = 0; i < n; ++i)
   {
@@ -261,7 +262,9 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   out.reliable = ns.reliable;
 
   say("reconstructing the base surface");
-  const std::vector<char> anchors = base_anchors(m, ns.reliable, &out.anchored_on_reliable, out.detail_scale == 0.);
+  std::vector<char> anchored_off_background;
+  const std::vector<char> anchors =
+    base_anchors(m, ns.reliable, &out.anchored_on_reliable, out.detail_scale == 0., &anchored_off_background);
   out.status = reconstruct_base_core(m, ns.normals, anchors, out.base, solver);
   // The refill keeps the boundary anchors only: on a closed part the region
   // grows into the background patch wherever the relief's foot reaches it.
@@ -282,6 +285,20 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   if(!out.segmentation.user_threshold)
   {
     keep_significant_relief(m, out.heights, out.segmentation);
+    // The side carrying more height mass is not always the relief's: a relief
+    // cut by the boundary pulls a wide shallow moat of the other sign around
+    // it. When nothing stands out on that side, the other side is tried; its
+    // relief must leave most of the surface to the background, or it is the
+    // first side's background seen from below.
+    if(out.segmentation.number_of_relief == 0 && opt.orientation == AUTOMATIC_ORIENTATION)
+    {
+      Segmentation_output other =
+        segment_core(out.heights, active, -out.segmentation.orientation, opt.height_threshold);
+      keep_significant_relief(m, out.heights, other);
+      const std::size_t active_count = std::size_t(std::count(active.begin(), active.end(), 1));
+      if(other.number_of_relief > 0 && 2 * other.number_of_relief < active_count)
+        out.segmentation = std::move(other);
+    }
     if(out.segmentation.number_of_relief == 0)
     {
       if(&m != &input)
@@ -300,6 +317,32 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   for(std::size_t i = 0; i < n; ++i)
     if(fixed[i])
       region[i] = 0;
+  // A run of boundary anchors off the background that the region reaches was
+  // the relief cut by the boundary: it is freed and refilled with the region,
+  // unless nothing would then anchor the fill.
+  {
+    int runs = 0;
+    const std::vector<int> run = connected_components(m, anchored_off_background, &runs);
+    const std::vector<char> reach = dilate(m, region, 1);
+    std::vector<char> cut(std::size_t(runs) + 1, 0);
+    for(std::size_t i = 0; i < n; ++i)
+      if(run[i] > 0 && reach[i])
+        cut[std::size_t(run[i])] = 1;
+    std::vector<char> freed_region = region, freed_fixed = fixed;
+    bool freed = false;
+    for(std::size_t i = 0; i < n; ++i)
+      if(run[i] > 0 && cut[std::size_t(run[i])])
+      {
+        freed_region[i] = 1;
+        freed_fixed[i] = 0;
+        freed = true;
+      }
+    if(freed && every_free_component_is_anchored(m, pinned_outside(m, freed_region, freed_fixed)))
+    {
+      region.swap(freed_region);
+      fixed.swap(freed_fixed);
+    }
+  }
   // Rounds fill positions while the region grows; once it is stable (or the
   // rounds are spent), one last round fills normals for the final base.
   bool final_round = false;
@@ -327,8 +370,8 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     // of the region were background when it was grown; the heights there that
     // lie below the base (against the relief's direction) show the fill error
     // and the noise, and cannot come from the relief's foot, which only rises.
-    const int orientation =
-      opt.orientation == AUTOMATIC_ORIENTATION ? detect_orientation(h, active) : opt.orientation;
+    // The side is the one the relief was found on: the refill refines it.
+    const int orientation = out.segmentation.orientation;
     const std::vector<char> core = dilate(m, region, rings, false);
     double below_sum = 0.;
     std::size_t band_count = 0;
