@@ -53,6 +53,37 @@ inline double effective_smoothing_scale(const Mesh_arrays& m, double requested)
   return 0.5 * bounding_box_diagonal(used);
 }
 
+/// L^T L depends on the connectivity only: callers that solve repeatedly pass
+/// it in; otherwise it is built into `own`.
+inline const Sparse& given_or_built_bilaplacian(const Mesh_arrays& m, const Sparse* given, Sparse& own)
+{
+  if(given != nullptr)
+    return *given;
+  own = bilaplacian(m);
+  return own;
+}
+
+/// Eq. (1): the positions that minimise ||L X||^2 + sum_i weight_i ||x_i - p_i||^2,
+/// the border and isolated vertices fixed.
+template <typename Solver>
+Solve_status weighted_low_pass(const Mesh_arrays& m, const std::vector<double>& weight, const Sparse& bilaplacian,
+                               Solver& solver, std::vector<Vec3>& filtered)
+{
+  const std::size_t n = m.number_of_vertices();
+  std::vector<char> pinned(n, 0);
+  Eigen::MatrixXd X = to_matrix(m.points), B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    pinned[i] = m.on_border[i] || m.valence(i) == 0;
+    if(!pinned[i])
+      B.row(Eigen::Index(i)) = weight[i] * X.row(Eigen::Index(i));
+  }
+  const Solve_status status = solve_pinned(bilaplacian, B, pinned, X, solver, &weight);
+  if(status.success)
+    filtered = to_points(X);
+  return status;
+}
+
 /// Section 3.1, eq. (1)-(3), with weights made independent of the resolution.
 ///
 /// Eq. (1) filters V with (L^T L + A)^-1 A. For a mode of wavelength w the
@@ -73,28 +104,22 @@ Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver
   const double cutoff = std::pow(pi * h / scale, 4);
   // normal variation over a 1-ring (valence 6) of a surface bent at radius `scale`
   const double base_variation = 6. * std::pow(h / scale, 2);
-  std::vector<char> pinned(n, 0);
-  const Sparse own = bilaplacian != nullptr ? Sparse() : internal::bilaplacian(m);
-  const Sparse& A = bilaplacian != nullptr ? *bilaplacian : own;
-  Eigen::MatrixXd X = to_matrix(m.points), B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
+  Sparse own;
+  const Sparse& A = given_or_built_bilaplacian(m, bilaplacian, own);
   std::vector<double> weight(n, 0.);
   for(std::size_t i = 0; i < n; ++i)
   {
     if(m.on_border[i] || m.valence(i) == 0)
-    {
-      pinned[i] = 1;
       continue;
-    }
     double variation = 0.;
     for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
       variation += (normals[m.ring[k]] - normals[i]).squaredNorm();
-    const double alpha = cutoff * base_variation / (base_variation + variation);
-    weight[i] = alpha;
-    B.row(Eigen::Index(i)) = alpha * X.row(Eigen::Index(i));
+    weight[i] = cutoff * base_variation / (base_variation + variation);
   }
-  const Solve_status status = solve_pinned(A, B, pinned, X, solver, &weight);
+  std::vector<Vec3> filtered;
+  const Solve_status status = weighted_low_pass(m, weight, A, solver, filtered);
   if(status.success)
-    smoothed_normals = vertex_normals(m, to_points(X));
+    smoothed_normals = vertex_normals(m, filtered);
   return status;
 }
 
@@ -118,10 +143,9 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
   const std::size_t n = m.number_of_vertices();
   const std::vector<Vec3> normals = vertex_normals(m, m.points);
   std::vector<Vec3> smoothed_normals;
-  const bool precomputed = precomputed_smoothed != nullptr && bilaplacian != nullptr;
-  const Sparse own = precomputed ? Sparse() : internal::bilaplacian(m);
-  const Sparse& A = precomputed ? *bilaplacian : own;
-  if(precomputed)
+  Sparse own;
+  const Sparse& A = given_or_built_bilaplacian(m, bilaplacian, own);
+  if(precomputed_smoothed != nullptr)
     smoothed_normals = *precomputed_smoothed;
   else
   {
@@ -242,20 +266,8 @@ template <typename Solver>
 Solve_status low_pass_positions(const Mesh_arrays& m, double scale, std::vector<Vec3>& filtered, Solver& solver,
                                 const Sparse& bilaplacian)
 {
-  const std::size_t n = m.number_of_vertices();
-  const double alpha = std::pow(pi * m.mean_edge_length / scale, 4);
-  std::vector<char> pinned(n, 0);
-  Eigen::MatrixXd X = to_matrix(m.points), B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    pinned[i] = m.on_border[i] || m.valence(i) == 0;
-    B.row(Eigen::Index(i)) = alpha * X.row(Eigen::Index(i));
-  }
-  const std::vector<double> weight(n, alpha);
-  const Solve_status status = solve_pinned(bilaplacian, B, pinned, X, solver, &weight);
-  if(status.success)
-    filtered = to_points(X);
-  return status;
+  const std::vector<double> weight(m.number_of_vertices(), std::pow(pi * m.mean_edge_length / scale, 4));
+  return weighted_low_pass(m, weight, bilaplacian, solver, filtered);
 }
 
 /// Where the base is anchored. On every connected part, the largest connected
@@ -393,9 +405,8 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     status.reason = "the region to fill covers a whole connected component: nothing anchors the base there";
     return status;
   }
-  // L^T L depends on the connectivity only: callers that fill repeatedly pass it in
-  const Sparse own = bilaplacian == nullptr ? internal::bilaplacian(m) : Sparse();
-  const Sparse& A = bilaplacian != nullptr ? *bilaplacian : own;
+  Sparse own;
+  const Sparse& A = given_or_built_bilaplacian(m, bilaplacian, own);
   if(fill_positions)
   {
     Eigen::MatrixXd X = to_matrix(base);
