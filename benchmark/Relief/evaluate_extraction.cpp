@@ -17,11 +17,13 @@
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace RS = Relief_synthetic;
 namespace RP = CGAL::Relief::parameters;
@@ -91,10 +93,54 @@ static std::vector<Scan_case> scan_cases(int resolution)
   return cases;
 }
 
+// The rows of the scan suite's summary, in the order they first appear.
+struct Scan_category
+{
+  std::string name;
+  int cases = 0, passed = 0, found = 0, reliefs = 0, spurious = 0;
+  double iou_sum = 0., worst_iou = 1., worst_base_error = 0.;
+};
+
+static std::string category_name(const RS::Case& c)
+{
+  const auto percent = [](double f) { return std::to_string(int(100. * f + 0.5)) + "%"; };
+  if(c.base == RS::Base::closed_sphere)
+    return c.shape == RS::Shape::none ? "closed sphere, no relief" : "closed sphere (6 reliefs)";
+  if(c.shape == RS::Shape::none)
+    return "no relief";
+  if(c.shape == RS::Shape::edge)
+    return "relief cut by the boundary";
+  if(c.shape == RS::Shape::several)
+    return "several reliefs (4)";
+  if(c.texture > 0.)
+    return std::string(c.random_texture ? "random" : "periodic") + " texture " + percent(c.texture);
+  return c.noise > 0. ? "noise " + percent(c.noise) : "clean";
+}
+
+static void print_scan_summary(const std::vector<Scan_category>& categories)
+{
+  std::printf("| cases | count | mean IoU | worst IoU | worst base error | reliefs found | spurious components | at the bar |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  int cases = 0, passed = 0;
+  for(const Scan_category& k : categories)
+  {
+    cases += k.cases;
+    passed += k.passed;
+    if(k.reliefs == 0)
+      std::printf("| %s | %d | - | - | - | - | %d | %d/%d |\n", k.name.c_str(), k.cases, k.spurious, k.passed, k.cases);
+    else
+      std::printf("| %s | %d | %.4f | %.4f | %.2f%% | %d/%d | %d | %d/%d |\n", k.name.c_str(), k.cases,
+                  k.iou_sum / k.cases, k.worst_iou, 100. * k.worst_base_error, k.found, k.reliefs, k.spurious, k.passed,
+                  k.cases);
+  }
+  std::printf("\nall: %d/%d at the bar\n", passed, cases);
+}
+
 // One case of the scan suite. The bar: IoU and base error as given; every
 // relief found and no spurious component; no relief where there is none; a
 // warning when the relief reaches the boundary.
-static bool run_scan_case(const Scan_case& k, int rounds, double& iou_sum, int& count)
+static bool run_scan_case(const Scan_case& k, int rounds, double& iou_sum, int& count,
+                          std::vector<Scan_category>& categories)
 {
   RS::Ground_truth g = RS::generate(k.c);
   auto r = CGAL::Relief::extract_relief(g.mesh, RP::refinement_iterations(rounds));
@@ -126,6 +172,23 @@ static bool run_scan_case(const Scan_case& k, int rounds, double& iou_sum, int& 
     iou_sum += iou;
     ++count;
   }
+  const std::string name = category_name(k.c);
+  auto category = std::find_if(categories.begin(), categories.end(),
+                               [&](const Scan_category& x) { return x.name == name; });
+  if(category == categories.end())
+  {
+    categories.emplace_back();
+    categories.back().name = name;
+    category = categories.end() - 1;
+  }
+  ++category->cases;
+  category->passed += pass;
+  category->found += cm.found;
+  category->reliefs += g.number_of_components;
+  category->spurious += cm.spurious;
+  category->iou_sum += iou;
+  category->worst_iou = std::min(category->worst_iou, iou);
+  category->worst_base_error = std::max(category->worst_base_error, base_error);
   return pass;
 }
 
@@ -165,15 +228,18 @@ int main(int argc, char** argv)
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     double iou_sum = 0.;
     int count = 0, total = 0, scan_failures = 0;
+    std::vector<Scan_category> categories;
     for(const Scan_case& k : scan_cases(resolution))
     {
       if(!filter.empty() && k.c.label().find(filter) == std::string::npos)
         continue;
       ++total;
-      scan_failures += !run_scan_case(k, rounds, iou_sum, count);
+      scan_failures += !run_scan_case(k, rounds, iou_sum, count, categories);
     }
     std::printf("\nscan: %d cases, mean IoU %.4f over the %d with a relief, %d below the bar\n\n", total,
                 count ? iou_sum / count : 0., count, scan_failures);
+    print_scan_summary(categories);
+    std::printf("\n");
     failures += scan_failures;
     if(suite == "scan")
       return failures == 0 ? 0 : 4;
