@@ -118,8 +118,8 @@ struct Extraction_result : Segmentation_result
 ///       removed before the base is sought (the heights are still measured on the input);
 ///       0 removes nothing}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{automatic: the smallest of 0, 2, 4, 8, 16 mean edge lengths that leaves
-///       coherent patches of reliable normals}
+///     \cgalParamDefault{automatic: the smallest of 0, 2, 4, 6, 8, 12 and 16 mean edge lengths (at most
+///       a quarter of the smoothing scale) that keeps 90% of the largest eroded set of reliable normals}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{region_of_interest_map}
 ///     \cgalParamDescription{a vertex property map to `bool`: only the faces whose three vertices are
