@@ -119,7 +119,8 @@ struct Extraction_result : Segmentation_result
 ///       0 removes nothing}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{automatic: the smallest of 0, 2, 4, 6, 8, 12 and 16 mean edge lengths (at most
-///       a quarter of the smoothing scale) that keeps 90% of the largest eroded set of reliable normals}
+///       a quarter of the smoothing scale) that keeps 90% of the largest eroded set of reliable normals;
+///       0 when that set is below a tenth of the surface and below ten times the set of the surface as it is}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{region_of_interest_map}
 ///     \cgalParamDescription{a vertex property map to `bool`: only the faces whose three vertices are

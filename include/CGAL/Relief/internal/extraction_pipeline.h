@@ -43,8 +43,9 @@ using Progress = std::function<void(const std::string&)>;
 /// stays (the relief, much wider, keeps its slopes). The chosen scale is the
 /// smallest that keeps 90% of the largest eroded reliable set: as little
 /// low-pass as the data allow (and none when no scale gives back a tenth of
-/// the surface); when the surface as it is already keeps half of
-/// its vertices reliable, nothing is removed and no other scale is tried.
+/// the surface or ten times the set of the surface as it is); when the surface
+/// as it is already keeps half of its vertices reliable, nothing is removed and
+/// no other scale is tried.
 /// `filtered` receives the positions at that scale.
 ///
 /// The smoothed normals are those of each low-passed surface: eq. (1)'s weights
@@ -93,10 +94,12 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
   }
   const std::ptrdiff_t best = *std::max_element(kept.begin(), kept.end());
   std::size_t k = 0;
-  // Low-pass must give back a background of at least a tenth of the surface;
-  // otherwise the disagreeing normals come from the shape itself (a relief over
-  // most of it, sharp features), which low-passing would only blur.
-  if(10 * best >= std::ptrdiff_t(active))
+  // Low-pass must give back a background of at least a tenth of the surface,
+  // or multiply the reliable set tenfold (a coherent background, small because
+  // wide reliefs cover the rest, whose detail it removes); otherwise the
+  // disagreeing normals come from the shape itself (a relief over most of it,
+  // sharp features), which low-passing would only blur.
+  if(10 * best >= std::ptrdiff_t(active) || best >= 10 * std::max<std::ptrdiff_t>(kept.front(), 1))
     while(10 * kept[k] < 9 * best)
       ++k;
   scale = scales[k];
