@@ -132,7 +132,6 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
   for(std::size_t i = 0; i < n; ++i)
     if(c[i] > 0)
       top[std::size_t(c[i])] = std::max(top[std::size_t(c[i])], seg.orientation * heights[i]);
-  if(std::getenv("RELIEF_DEBUG")) { std::fprintf(stderr, "KSR has %d mean %g %g sigma %g %g sep %d top_level %g comps %d:", int(f.has_relief_component), f.mean[0], f.mean[1], f.sigma[0], f.sigma[1], int(separated), top_level, count); for(int k=1;k<=count && k < 8;++k) std::fprintf(stderr, " %g", top[k]); std::fprintf(stderr, "\n"); }
   seg.number_of_relief = 0;
   for(std::size_t i = 0; i < n; ++i)
   {
