@@ -93,13 +93,43 @@ static std::vector<Scan_case> scan_cases(int resolution)
   return cases;
 }
 
-// The rows of the scan suite's summary, in the order they first appear.
-struct Scan_category
+// A row of a summary table, in the order its kind of case first appears.
+struct Category
 {
   std::string name;
   int cases = 0, passed = 0, found = 0, reliefs = 0, spurious = 0;
-  double iou_sum = 0., worst_iou = 1., worst_base_error = 0.;
+  double iou_sum = 0., worst_iou = 1., worst_base_error = 0., seconds = 0.;
+
+  void add(bool pass, double iou, double base_error, double case_seconds)
+  {
+    ++cases;
+    passed += pass;
+    iou_sum += iou;
+    worst_iou = std::min(worst_iou, iou);
+    worst_base_error = std::max(worst_base_error, base_error);
+    seconds += case_seconds;
+  }
 };
+
+static Category& category_named(std::vector<Category>& categories, const std::string& name)
+{
+  auto category = std::find_if(categories.begin(), categories.end(), [&](const Category& x) { return x.name == name; });
+  if(category != categories.end())
+    return *category;
+  categories.emplace_back();
+  categories.back().name = name;
+  return categories.back();
+}
+
+// The foundation suite by base or by relief: the manual's tables.
+static void print_foundation_summary(const char* kind, const std::vector<Category>& categories)
+{
+  std::printf("\n| %s | cases | mean IoU | worst IoU | worst base error | at the bar | mean seconds |\n", kind);
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for(const Category& k : categories)
+    std::printf("| %s | %d | %.4f | %.4f | %.2f%% | %d/%d | %.2f |\n", k.name.c_str(), k.cases, k.iou_sum / k.cases,
+                k.worst_iou, 100. * k.worst_base_error, k.passed, k.cases, k.seconds / k.cases);
+}
 
 static std::string category_name(const RS::Case& c)
 {
@@ -117,12 +147,12 @@ static std::string category_name(const RS::Case& c)
   return c.noise > 0. ? "noise " + percent(c.noise) : "clean";
 }
 
-static void print_scan_summary(const std::vector<Scan_category>& categories)
+static void print_scan_summary(const std::vector<Category>& categories)
 {
   std::printf("| cases | count | mean IoU | worst IoU | worst base error | reliefs found | spurious components | at the bar |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   int cases = 0, passed = 0;
-  for(const Scan_category& k : categories)
+  for(const Category& k : categories)
   {
     cases += k.cases;
     passed += k.passed;
@@ -140,7 +170,7 @@ static void print_scan_summary(const std::vector<Scan_category>& categories)
 // relief found and no spurious component; no relief where there is none; a
 // warning when the relief reaches the boundary.
 static bool run_scan_case(const Scan_case& k, int rounds, double& iou_sum, int& count,
-                          std::vector<Scan_category>& categories)
+                          std::vector<Category>& categories)
 {
   RS::Ground_truth g = RS::generate(k.c);
   auto r = CGAL::Relief::extract_relief(g.mesh, RP::refinement_iterations(rounds));
@@ -172,23 +202,11 @@ static bool run_scan_case(const Scan_case& k, int rounds, double& iou_sum, int& 
     iou_sum += iou;
     ++count;
   }
-  const std::string name = category_name(k.c);
-  auto category = std::find_if(categories.begin(), categories.end(),
-                               [&](const Scan_category& x) { return x.name == name; });
-  if(category == categories.end())
-  {
-    categories.emplace_back();
-    categories.back().name = name;
-    category = categories.end() - 1;
-  }
-  ++category->cases;
-  category->passed += pass;
-  category->found += cm.found;
-  category->reliefs += g.number_of_components;
-  category->spurious += cm.spurious;
-  category->iou_sum += iou;
-  category->worst_iou = std::min(category->worst_iou, iou);
-  category->worst_base_error = std::max(category->worst_base_error, base_error);
+  Category& category = category_named(categories, category_name(k.c));
+  category.add(pass, iou, base_error, r.times.total());
+  category.found += cm.found;
+  category.reliefs += g.number_of_components;
+  category.spurious += cm.spurious;
   return pass;
 }
 
@@ -228,7 +246,7 @@ int main(int argc, char** argv)
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     double iou_sum = 0.;
     int count = 0, total = 0, scan_failures = 0;
-    std::vector<Scan_category> categories;
+    std::vector<Category> categories;
     for(const Scan_case& k : scan_cases(resolution))
     {
       if(!filter.empty() && k.c.label().find(filter) == std::string::npos)
@@ -248,6 +266,7 @@ int main(int argc, char** argv)
   std::printf("|---|---|---|---|---|---|---|\n");
   double iou_sum = 0., worst_iou = 1., worst_base = 0.;
   int count = 0;
+  std::vector<Category> by_base, by_relief;
   for(RS::Base b : RS::all_bases())
     for(RS::Shape s : RS::all_shapes())
       for(int lowered = 0; lowered < 2; ++lowered)
@@ -270,10 +289,18 @@ int main(int argc, char** argv)
           iou_sum += row.iou;
           worst_iou = std::min(worst_iou, row.iou);
           worst_base = std::max(worst_base, row.base_error);
-          failures += !(row.ok && row.iou >= 0.97 && row.base_error <= 0.03);
+          const bool pass = row.ok && row.iou >= 0.97 && row.base_error <= 0.03;
+          failures += !pass;
+          category_named(by_base, RS::name(b)).add(pass, row.iou, row.base_error, row.seconds);
+          category_named(by_relief, RS::name(s)).add(pass, row.iou, row.base_error, row.seconds);
         }
   std::printf("\nsynthetic: %d cases, mean IoU %.4f, worst IoU %.4f, worst base error %.2f%%, %d below the bar\n",
               count, count ? iou_sum / count : 0., worst_iou, 100. * worst_base, failures);
+  if(count > 0)
+  {
+    print_foundation_summary("base", by_base);
+    print_foundation_summary("relief", by_relief);
+  }
 
   if(!real_dir.empty())
   {

@@ -59,9 +59,7 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
 {
   const double h = m.mean_edge_length;
   const double largest = 0.25 * smoothing_scale;
-  std::size_t active = 0;
-  for(std::size_t i = 0; i < m.number_of_vertices(); ++i)
-    active += m.valence(i) > 0;
+  const std::size_t active = m.number_of_used_vertices();
   Solve_status status;
   std::vector<double> scales;
   std::vector<std::vector<Vec3> > positions, smoothed;
@@ -121,9 +119,7 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
   // below sqrt(machine epsilon) of the size, heights are the solvers' rounding
   const double sigma = std::max(f.sigma[0], 1e-8 * bounding_box_diagonal(m.points));
   const std::size_t n = heights.size();
-  std::size_t active = 0;
-  for(std::size_t i = 0; i < n; ++i)
-    active += m.valence(i) > 0;
+  const std::size_t active = m.number_of_used_vertices();
   const bool separated = f.has_relief_component && f.mean[1] >= f.mean[0] + 4. * sigma;
   const double top_level = f.mean[0] + (std::sqrt(2. * std::log(double(std::max<std::size_t>(active, 2)))) + 2.) * sigma;
   int count = 0;
@@ -297,8 +293,7 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
       Segmentation_output other =
         segment_core(out.heights, active, -out.segmentation.orientation, opt.height_threshold);
       keep_significant_relief(m, out.heights, other);
-      const std::size_t active_count = std::size_t(std::count(active.begin(), active.end(), 1));
-      if(other.number_of_relief > 0 && 2 * other.number_of_relief < active_count)
+      if(other.number_of_relief > 0 && 2 * other.number_of_relief < m.number_of_used_vertices())
         out.segmentation = std::move(other);
     }
     if(out.segmentation.number_of_relief == 0)

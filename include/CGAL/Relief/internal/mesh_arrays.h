@@ -63,6 +63,15 @@ struct Mesh_arrays
   std::size_t number_of_vertices() const { return points.size(); }
   std::size_t valence(std::size_t i) const { return ring_begin[i + 1] - ring_begin[i]; }
   bool has_border() const { return std::find(on_border.begin(), on_border.end(), 1) != on_border.end(); }
+  /// the vertices that belong to a face: isolated ones (and those outside a
+  /// region of interest) take part in no system and no statistic
+  std::size_t number_of_used_vertices() const
+  {
+    std::size_t used = 0;
+    for(std::size_t i = 0; i < number_of_vertices(); ++i)
+      used += valence(i) > 0;
+    return used;
+  }
 };
 
 /// Maps the vertices of a face graph to 0..n-1 in the order of `vertices(g)`.
