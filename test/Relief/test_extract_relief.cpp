@@ -249,10 +249,13 @@ Scan_quality run_scan_case(const RS::Case& c)
 
 TEST(ScanInput, TexturedBackgroundStaysBackground)
 {
-  // five of the 32 textured cases of the evaluation, at least one per base (20 of the 32 meet the bar)
+  // six of the 32 textured cases of the evaluation, at least one per base (28 of the 32 meet the bar)
   for(const RS::Case& c : {scan_case(RS::Base::plane, RS::Shape::disc, 0.15, true, 0., true),
+                           // half of the periodic texture left in the base by a refill at the detail
+                           // scale bent it by 7.6% (plane) and 5.7% (sphere) of the relief's height
+                           scan_case(RS::Base::plane, RS::Shape::disc, 0.15, false, 0.),
+                           scan_case(RS::Base::sphere, RS::Shape::domes, 0.15, false, 0., true),
                            scan_case(RS::Base::cylinder, RS::Shape::disc, 0.15, false, 0.),
-                           scan_case(RS::Base::sphere, RS::Shape::strokes, 0.15, false, 0.),
                            // the strokes cover so much that the low-passed background keeps only 8%
                            // of the vertices reliable, 34 times the textured surface's own
                            scan_case(RS::Base::sphere, RS::Shape::strokes, 0.15, true, 0., true),

@@ -344,9 +344,13 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   // rounds are spent), one last round fills normals for the final base.
   bool final_round = false;
   // Over a textured or noisy background the fill smooths the data around the
-  // region at the detail scale instead of interpolating it.
+  // region instead of interpolating it. Its cut-off is an octave above the
+  // detail scale: eq. (1) passes half of the detail at its own cut-off (the
+  // detail scale only had to clean the normals), and 1 / (1 + 2^4), 6%, an
+  // octave below, so that a texture of 15% of the relief's height leaves about
+  // 1% in the base.
   const bool smooth_fill = out.detail_scale > 0.;
-  const double data_weight = smooth_fill ? std::pow(pi * input.mean_edge_length / out.detail_scale, 4) : 0.;
+  const double data_weight = smooth_fill ? std::pow(pi * input.mean_edge_length / (2. * out.detail_scale), 4) : 0.;
   // the normals filled with the positions of the last round, while its region stands
   Eigen::MatrixXd filled_normals;
   for(int round = 0; round < opt.refinement_iterations; ++round)
