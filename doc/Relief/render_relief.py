@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Render the result of `relief extract -o OUT.ply` to a PNG.
 
-    render_relief.py OUT.ply PICTURE.png [--title TEXT] [--view top|side]
+    render_relief.py OUT.ply PICTURE.png [--title TEXT]
 
 Left: the labels (relief in red, background in grey) seen from above the
-mean normal; right: the signed height over the base surface.
+mean normal; right: the signed height over the base surface. A closed
+surface, whose normals cancel out, is seen from a corner of its bounding box,
+its faces turned away from the viewer left out.
 Needs python3-matplotlib and python3-numpy (Debian packages).
 """
 import argparse
@@ -46,11 +48,19 @@ def read_relief_ply(path):
     return xyz, faces, verts[:, col["height"]], verts[:, col["label"]].astype(int)
 
 
+def face_normals(xyz, faces):
+    """Area-weighted (unnormalised) normal of every face."""
+    return np.cross(xyz[faces[:, 1]] - xyz[faces[:, 0]], xyz[faces[:, 2]] - xyz[faces[:, 0]])
+
+
 def view_axes(xyz, faces):
-    """Two axes orthogonal to the area-weighted mean normal, and that normal."""
-    e1 = xyz[faces[:, 1]] - xyz[faces[:, 0]]
-    e2 = xyz[faces[:, 2]] - xyz[faces[:, 0]]
-    n = np.cross(e1, e2).sum(axis=0)
+    """Two axes orthogonal to the view direction, and that direction: the
+    area-weighted mean normal, or a bounding-box diagonal when the normals
+    cancel out (a closed surface)."""
+    normals = face_normals(xyz, faces)
+    n = normals.sum(axis=0)
+    if np.linalg.norm(n) < 0.05 * np.linalg.norm(normals, axis=1).sum():
+        n = np.array([1.0, 0.8, 0.6])
     n /= np.linalg.norm(n)
     a = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
     u = np.cross(n, a)
@@ -59,9 +69,15 @@ def view_axes(xyz, faces):
 
 
 def view_frame(xyz, faces):
-    """The vertices seen from above the mean normal."""
-    u, v, _ = view_axes(xyz, faces)
-    return xyz @ u, xyz @ v
+    """The vertices seen along the view direction, and the faces that face it
+    (all of them on an open surface), farthest first."""
+    u, v, n = view_axes(xyz, faces)
+    normals = face_normals(xyz, faces)
+    if np.linalg.norm(normals.sum(axis=0)) < 0.05 * np.linalg.norm(normals, axis=1).sum():
+        faces = faces[normals @ n > 0.0]
+        # far faces first, so that the near ones are drawn over them
+        faces = faces[np.argsort((xyz[faces] @ n).mean(axis=1))]
+    return xyz @ u, xyz @ v, faces
 
 
 def main():
@@ -71,7 +87,7 @@ def main():
     ap.add_argument("--title", default="")
     args = ap.parse_args()
     xyz, faces, height, label = read_relief_ply(args.ply)
-    x, y = view_frame(xyz, faces)
+    x, y, faces = view_frame(xyz, faces)
     tri = mtri.Triangulation(x, y, faces)
     fig, axes = plt.subplots(1, 2, figsize=(12, 5.6))
     face_label = label[faces].min(axis=1)

@@ -10,6 +10,7 @@
 #include "synthetic/synthetic_relief.h"
 
 #include <CGAL/Aff_transformation_3.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -21,6 +22,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <set>
 
 namespace RS = Relief_synthetic;
 namespace RP = CGAL::Relief::parameters;
@@ -219,6 +221,24 @@ TEST(ExtractRelief, ClosedMeshWithoutReliefIsAnchoredOnItsBackground)
   EXPECT_TRUE(r.components.empty());
 }
 
+TEST(ExtractRelief, ClosedMeshWithoutReliefIsTriedAtLowerScales)
+{
+  // noise leaves some normals unreliable at every scale, so the lower scales are
+  // tried down to 16 mean edge lengths; none may invent a relief
+  const RS::Case c = RS::labelled_case(RS::Base::closed_sphere, RS::Shape::none, false, 60, 0., false, 0.03);
+  const RS::Ground_truth g = RS::generate(c);
+  const auto r = CGAL::Relief::extract_relief(g.mesh);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(r.anchored_on_background_patch);
+  EXPECT_EQ(r.number_of_relief_vertices, 0u);
+  const double default_scale = std::sqrt(3.) * (1. + 0.03 * c.relief_height); // half the diagonal, about
+  EXPECT_LT(r.smoothing_scale, 0.75 * default_scale);
+  // a scale given by the user is kept
+  const auto given = CGAL::Relief::extract_relief(g.mesh, RP::smoothing_scale(default_scale));
+  ASSERT_TRUE(given.success) << given.message;
+  EXPECT_EQ(given.smoothing_scale, default_scale);
+}
+
 // The cases of the scan suite (see benchmark/Relief/evaluate_extraction.cpp)
 // at 10,000 vertices, with the bars of the issue on real scans.
 RS::Case scan_case(RS::Base base, RS::Shape shape, double texture, bool random, double noise, bool lowered = false)
@@ -362,6 +382,41 @@ TEST(ScanInput, HighReliefWithoutClearBaseHasLowConfidence)
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.confidence, CGAL::Relief::Extraction_confidence::low);
   EXPECT_FALSE(r.warnings.empty());
+  for(double h : r.heights)
+    ASSERT_TRUE(std::isfinite(h));
+}
+
+TEST(ScanInput, ClosedRoundedCubeFindsTheBumpOfEveryFace)
+{
+  // At the default smoothing scale (half the diagonal) the smoothed cube is a
+  // blob and nothing stands out; the scale is lowered until the six bumps do.
+  const std::string path = real_data_dir() + "/bumpy-cube.obj";
+  if(!std::filesystem::exists(path))
+    GTEST_SKIP() << "real data not found at " << path << " (set RELIEF_REAL_DATA to the folder of shared/data/real)";
+  Mesh mesh;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path, mesh));
+  const auto r = CGAL::Relief::extract_relief(mesh);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(r.anchored_on_background_patch);
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  EXPECT_LT(r.smoothing_scale, 0.5 * diagonal);
+  ASSERT_EQ(r.components.size(), 6u);
+  // one bump on each side of the cube, centred on its axis
+  std::set<int> sides;
+  for(const auto& c : r.components)
+  {
+    const RS::Vector centre = 0.5 * ((c.bbox_min - CGAL::ORIGIN) + (c.bbox_max - CGAL::ORIGIN));
+    int axis = 0;
+    for(int k = 1; k < 3; ++k)
+      if(std::abs(centre[k]) > std::abs(centre[axis]))
+        axis = k;
+    sides.insert(centre[axis] > 0. ? axis : axis + 3);
+    EXPECT_GT(std::abs(centre[axis]), 0.4 * box.xmax()) << "component " << c.id;
+    EXPECT_GT(c.max_height, 0.1 * box.xmax()) << "component " << c.id;
+  }
+  EXPECT_EQ(sides.size(), 6u);
   for(double h : r.heights)
     ASSERT_TRUE(std::isfinite(h));
 }

@@ -9,7 +9,9 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <algorithm>
 #include <array>
 #include <filesystem>
@@ -245,6 +247,12 @@ TEST_F(Tool, ClosedMeshIsAnchoredOnItsBackground)
   const std::string report = slurp(p("r.json"));
   EXPECT_NE(report.find("\"anchoring\": \"background patch\""), std::string::npos) << report;
   EXPECT_NE(report.find("\"relief_found\": false"), std::string::npos) << report;
+  // the scale that gave the result: at most the default, half the diagonal (sqrt(3) / 2)
+  const std::size_t at = report.find("\"smoothing_scale\": ");
+  ASSERT_NE(at, std::string::npos) << report;
+  const double scale = std::atof(report.c_str() + at + std::strlen("\"smoothing_scale\": "));
+  EXPECT_GT(scale, 0.);
+  EXPECT_LE(scale, 0.5 * std::sqrt(3.) + 1e-9);
 }
 
 TEST_F(Tool, ComponentsAndRegionOfInterest)

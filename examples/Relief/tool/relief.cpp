@@ -85,7 +85,8 @@ const char* extract_help =
   "                      base (below it, for an engraved relief); default: automatic\n"
   "  --orientation O     raised, lowered or auto (default auto)\n"
   "  --report R.json     counts, threshold, orientation, components (vertices, area,\n"
-  "                      maximum height, bounding box), warnings, confidence, seconds\n"
+  "                      maximum height, bounding box), warnings, confidence, the\n"
+  "                      detail and smoothing scales used, seconds\n"
   "  --quiet             no progress messages (shown on stderr above 100,000 vertices)\n"
   "  -h, --help          this text\n"
   "\n"
@@ -396,6 +397,7 @@ int run_extract(int argc, char** argv)
         s << (k ? ", " : "") << '"' << json_escape(result.warnings[k]) << '"';
       s << "],\n"
         << "  \"detail_scale\": " << result.detail_scale << ",\n"
+        << "  \"smoothing_scale\": " << result.smoothing_scale << ",\n"
         << "  \"anchoring\": \"" << (result.anchored_on_background_patch ? "background patch" : "boundary") << "\",\n"
         << "  \"region_of_interest\": " << (has_roi ? "true" : "false") << ",\n"
         << "  \"components\": [";

@@ -75,6 +75,10 @@ struct Extraction_result : Segmentation_result
   /// Wavelength of the fine detail (texture, noise) removed before the base was
   /// sought, in input units; 0 when none was.
   double detail_scale = 0.;
+  /// Cut-off wavelength of the normal smoothing (eq. (1)) that gave this result, in input
+  /// units: `smoothing_scale` when given; otherwise half the bounding box's diagonal, or
+  /// lower on a surface without boundary where no relief stood out at that scale (see the user manual).
+  double smoothing_scale = 0.;
   /// `true` when a closed part was anchored on its largest patch of reliable normals.
   bool anchored_on_background_patch = false;
   /// `low` when some warning below says the base is partly guessed.
@@ -98,6 +102,10 @@ struct Extraction_result : Segmentation_result
 /// where its rim still stands above the background's spread, until it stops changing.
 /// This makes the base follow the background instead of the smoothed relief, which the
 /// paper's chain alone cannot guarantee (see the user manual).
+///
+/// On a surface without boundary anchored on its background patch, where no relief stands out at the
+/// default `smoothing_scale`, the extraction is run again at lower scales (half an octave
+/// each) until one does; `Extraction_result::smoothing_scale` says which scale was used.
 ///
 /// @tparam TriangleMesh a model of `FaceListGraph`, with triangle faces
 /// @param tmesh the input mesh; it is not modified
@@ -211,6 +219,7 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
   for(const internal::Vec3& p : out.base)
     result.base_points.emplace_back(p.x(), p.y(), p.z());
   result.detail_scale = out.detail_scale;
+  result.smoothing_scale = out.smoothing_scale;
   result.anchored_on_background_patch = out.anchored_on_reliable;
   result.component_ids = out.components;
   for(const internal::Component_summary& c : out.component_summaries)

@@ -640,6 +640,7 @@ struct Extraction_output
   Segmentation_output segmentation;
   int refinement_rounds = 0;
   double detail_scale = 0.;         // wavelength of the detail removed before the base was sought; 0: none
+  double smoothing_scale = 0.;      // cut-off of eq. (1) that gave this result
   bool anchored_on_reliable = false; // a closed part was anchored on its background patch
   std::vector<int> components;      // 1, 2, ... per separate relief (largest first), 0 background
   int number_of_components = 0;

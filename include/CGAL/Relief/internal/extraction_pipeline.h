@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <functional>
+#include <map>
 
 namespace CGAL {
 namespace Relief {
@@ -46,7 +47,9 @@ using Progress = std::function<void(const std::string&)>;
 /// the surface or ten times the set of the surface as it is); when the surface
 /// as it is already keeps half of its vertices reliable, nothing is removed and
 /// no other scale is tried.
-/// `filtered` receives the positions at that scale.
+/// `filtered` receives the positions at that scale. `low_passed`, when given,
+/// keeps the low-passed positions of each candidate from call to call (they do
+/// not depend on the smoothing scale).
 ///
 /// The smoothed normals are those of each low-passed surface: eq. (1)'s weights
 /// fall where the normals vary, so on the raw textured surface they would fall
@@ -55,7 +58,8 @@ template <typename Solver>
 Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options& opt, double smoothing_scale,
                                  const std::vector<Vec3>& input_smoothed_normals, const Sparse& bilaplacian,
                                  Solver& solver, double& scale, std::vector<Vec3>& filtered,
-                                 std::vector<Vec3>& smoothed_normals)
+                                 std::vector<Vec3>& smoothed_normals,
+                                 std::map<double, std::vector<Vec3> >* low_passed = nullptr)
 {
   const double h = m.mean_edge_length;
   const double largest = 0.25 * smoothing_scale;
@@ -71,9 +75,16 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
     std::vector<Vec3> points = m.points, normals = input_smoothed_normals;
     if(candidate > 0.)
     {
-      status = low_pass_positions(m, candidate, points, solver, bilaplacian);
-      if(!status.success)
-        return status;
+      if(low_passed != nullptr && low_passed->count(candidate) > 0)
+        points = low_passed->at(candidate);
+      else
+      {
+        status = low_pass_positions(m, candidate, points, solver, bilaplacian);
+        if(!status.success)
+          return status;
+        if(low_passed != nullptr)
+          (*low_passed)[candidate] = points;
+      }
       Mesh_arrays low = m;
       low.points = points;
       status = smoothed_surface_normals(low, smoothing_scale, solver, normals, &bilaplacian);
@@ -193,10 +204,12 @@ inline void add_warnings(const Mesh_arrays& m, Extraction_output& out)
 }
 
 template <typename Solver>
-Extraction_output extract_core(const Mesh_arrays& input, const Extraction_options& opt, Solver& solver,
-                               const Progress& progress = Progress())
+Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_options& opt, double smoothing_scale,
+                                   const Sparse& bilaplacian, Solver& solver, const Progress& progress,
+                                   std::map<double, std::vector<Vec3> >* low_passed)
 {
   Extraction_output out;
+  out.smoothing_scale = smoothing_scale;
   const std::size_t n = input.number_of_vertices();
   auto say = [&](const std::string& s) { if(progress) progress(s); };
   std::vector<char> active(n, 0);
@@ -204,9 +217,6 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     active[i] = input.valence(i) > 0;
 
   Stopwatch clock;
-  // L^T L depends on the connectivity only: built once for every system below
-  const Sparse bilaplacian = internal::bilaplacian(input);
-  const double smoothing_scale = effective_smoothing_scale(input, opt.smoothing_scale);
   say("smoothing normals");
   std::vector<Vec3> smoothed_normals;
   out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, &bilaplacian);
@@ -225,7 +235,7 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     {
       const std::vector<Vec3> input_smoothed = smoothed_normals;
       out.status = choose_detail_scale(input, opt, smoothing_scale, input_smoothed, bilaplacian, solver,
-                                       out.detail_scale, filtered, smoothed_normals);
+                                       out.detail_scale, filtered, smoothed_normals, low_passed);
     }
     else
     {
@@ -450,6 +460,58 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   }
   out.times.refine = clock.lap();
   return out;
+}
+
+/// The whole extraction. On a closed surface the default smoothing scale, half
+/// the bounding box's diagonal, is the size of the object itself: the smoothed
+/// surface is a blob that agrees with the base nowhere but at a few points
+/// (`bumpy-cube.obj`: 6 reliable vertices, the tops of its six bumps). With no
+/// boundary to pin it, the first base then finds nothing. So when a surface
+/// without boundary was anchored on its background patch and no relief stands out, the scale is
+/// lowered by half an octave and the extraction run again, until a relief is
+/// found, or every vertex is reliable (the smoothed surface is the input: a
+/// lower scale cannot tell more), or the scale reaches 16 mean edge lengths,
+/// the widest detail the detail scale removes. A scale given by the user is
+/// kept.
+template <typename Solver>
+Extraction_output extract_core(const Mesh_arrays& input, const Extraction_options& opt, Solver& solver,
+                               const Progress& progress = Progress())
+{
+  // L^T L depends on the connectivity only: built once for every system
+  Stopwatch clock;
+  const Sparse bilaplacian = internal::bilaplacian(input);
+  const double build_seconds = clock.lap();
+  double scale = effective_smoothing_scale(input, opt.smoothing_scale);
+  const double lowest_scale = 16. * input.mean_edge_length;
+  const std::size_t used = input.number_of_used_vertices();
+  // only a surface without boundary may be run again; the low-passed positions
+  // of the detail scale's candidates are then kept for the next run
+  const bool may_lower = opt.smoothing_scale <= 0. && !input.has_border();
+  std::map<double, std::vector<Vec3> > low_passed;
+  Stage_times spent;
+  spent.smooth_normals = build_seconds;
+  for(;;)
+  {
+    Extraction_output out =
+      extract_at_scale(input, opt, scale, bilaplacian, solver, progress, may_lower ? &low_passed : nullptr);
+    spent.remove_detail += out.times.remove_detail;
+    spent.smooth_normals += out.times.smooth_normals;
+    spent.reconstruct_base += out.times.reconstruct_base;
+    spent.compute_heights += out.times.compute_heights;
+    spent.segment += out.times.segment;
+    spent.refine += out.times.refine;
+    const std::size_t reliable = std::size_t(std::count(out.reliable.begin(), out.reliable.end(), char(1)));
+    const double lower = scale / std::sqrt(2.);
+    if(!may_lower || !out.status.success || !out.anchored_on_reliable ||
+       out.segmentation.number_of_relief > 0 || reliable >= used || lower < lowest_scale)
+    {
+      out.times = spent;
+      return out;
+    }
+    scale = lower;
+    if(progress)
+      progress("no relief on the closed surface: smoothing at a lower scale");
+  }
 }
 
 } // namespace internal
