@@ -78,6 +78,18 @@ std::string real_data_dir()
   return RELIEF_DEFAULT_REAL_DATA;
 }
 
+// Reads a mesh of the shared real data. An empty string, or why the test is
+// skipped: the data are absent.
+std::string read_real_mesh(const std::string& name, Mesh& mesh)
+{
+  const std::string path = real_data_dir() + "/" + name;
+  if(!std::filesystem::exists(path))
+    return "real data not found at " + path + " (set RELIEF_REAL_DATA to the folder of shared/data/real)";
+  if(!CGAL::IO::read_polygon_mesh(path, mesh))
+    ADD_FAILURE() << "cannot read " << path;
+  return std::string();
+}
+
 } // namespace
 
 class Synthetic_suite : public testing::TestWithParam<Suite_case>
@@ -269,7 +281,7 @@ Scan_quality run_scan_case(const RS::Case& c)
 
 TEST(ScanInput, TexturedBackgroundStaysBackground)
 {
-  // six of the 32 textured cases of the evaluation, at least one per base (28 of the 32 meet the bar)
+  // seven of the 32 textured cases of the evaluation, at least one per base (29 of the 32 meet the bar)
   for(const RS::Case& c : {scan_case(RS::Base::plane, RS::Shape::disc, 0.15, true, 0., true),
                            // half of the periodic texture left in the base by a refill at the detail
                            // scale bent it by 7.6% (plane) and 5.7% (sphere) of the relief's height
@@ -279,7 +291,10 @@ TEST(ScanInput, TexturedBackgroundStaysBackground)
                            // the strokes cover so much that the low-passed background keeps only 8%
                            // of the vertices reliable, 34 times the textured surface's own
                            scan_case(RS::Base::sphere, RS::Shape::strokes, 0.15, true, 0., true),
-                           scan_case(RS::Base::saddle, RS::Shape::ring, 0.15, true, 0.)})
+                           scan_case(RS::Base::saddle, RS::Shape::ring, 0.15, true, 0.),
+                           // the first base bulges inside the ring, which widened the mixture's
+                           // background deviation until the ring was not significant
+                           scan_case(RS::Base::sphere, RS::Shape::ring, 0.15, false, 0., true)})
   {
     const Scan_quality q = run_scan_case(c);
     EXPECT_GE(q.iou, 0.95) << c.label();
@@ -373,11 +388,9 @@ TEST(ScanInput, ReliefCutByTheBoundaryIsFoundAndWarnedAbout)
 
 TEST(ScanInput, HighReliefWithoutClearBaseHasLowConfidence)
 {
-  const std::string path = real_data_dir() + "/mountain.obj";
-  if(!std::filesystem::exists(path))
-    GTEST_SKIP() << "real data not found at " << path << " (set RELIEF_REAL_DATA to the folder of shared/data/real)";
   Mesh mesh;
-  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path, mesh));
+  if(const std::string skip = read_real_mesh("mountain.obj", mesh); !skip.empty())
+    GTEST_SKIP() << skip;
   const auto r = CGAL::Relief::extract_relief(mesh);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.confidence, CGAL::Relief::Extraction_confidence::low);
@@ -390,11 +403,9 @@ TEST(ScanInput, ClosedRoundedCubeFindsTheBumpOfEveryFace)
 {
   // At the default smoothing scale (half the diagonal) the smoothed cube is a
   // blob and nothing stands out; the scale is lowered until the six bumps do.
-  const std::string path = real_data_dir() + "/bumpy-cube.obj";
-  if(!std::filesystem::exists(path))
-    GTEST_SKIP() << "real data not found at " << path << " (set RELIEF_REAL_DATA to the folder of shared/data/real)";
   Mesh mesh;
-  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path, mesh));
+  if(const std::string skip = read_real_mesh("bumpy-cube.obj", mesh); !skip.empty())
+    GTEST_SKIP() << skip;
   const auto r = CGAL::Relief::extract_relief(mesh);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_TRUE(r.anchored_on_background_patch);
@@ -464,11 +475,9 @@ class Real_mesh : public testing::TestWithParam<std::string>
 
 TEST_P(Real_mesh, HeightFieldWithFlatBase)
 {
-  const std::string path = real_data_dir() + "/" + GetParam();
-  if(!std::filesystem::exists(path))
-    GTEST_SKIP() << "real data not found at " << path << " (set RELIEF_REAL_DATA to the folder of shared/data/real)";
   Mesh mesh;
-  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path, mesh));
+  if(const std::string skip = read_real_mesh(GetParam(), mesh); !skip.empty())
+    GTEST_SKIP() << skip;
   double zmax = 0.;
   for(V v : mesh.vertices())
     zmax = std::max(zmax, mesh.point(v).z());

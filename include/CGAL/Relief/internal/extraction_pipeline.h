@@ -123,6 +123,10 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
 /// fill's own error), and each connected relief region must reach higher than
 /// the background can: the largest of n Gaussian samples is about
 /// sigma sqrt(2 ln n), and a region's top must be 2 deviations above that.
+/// There sigma is the smaller of the mixture's and the robust deviation of the
+/// background heights (from their median absolute deviation): a smooth bump
+/// that the first base leaves in the background (inside a ring) widens the
+/// mixture's background component, not the median.
 /// Insignificant regions go back to the background.
 inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<double>& heights, Segmentation_output& seg)
 {
@@ -132,7 +136,17 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
   const std::size_t n = heights.size();
   const std::size_t active = m.number_of_used_vertices();
   const bool separated = f.has_relief_component && f.mean[1] >= f.mean[0] + 4. * sigma;
-  const double top_level = f.mean[0] + (std::sqrt(2. * std::log(double(std::max<std::size_t>(active, 2)))) + 2.) * sigma;
+  std::vector<double> background;
+  for(std::size_t i = 0; i < n; ++i)
+    if(m.valence(i) > 0 && !seg.relief[i])
+      background.push_back(seg.orientation * heights[i]);
+  const double median = quantile(background, 0.5);
+  for(double& x : background)
+    x = std::abs(x - median);
+  // 1.4826 median absolute deviations: one deviation of a Gaussian
+  const double robust_sigma = 1.4826 * quantile(background, 0.5);
+  const double top_sigma = std::max(std::min(sigma, robust_sigma), 1e-8 * bounding_box_diagonal(m.points));
+  const double top_level = f.mean[0] + (std::sqrt(2. * std::log(double(std::max<std::size_t>(active, 2)))) + 2.) * top_sigma;
   int count = 0;
   const std::vector<int> c = connected_components(m, seg.relief, &count);
   std::vector<double> top(std::size_t(count) + 1, -std::numeric_limits<double>::max());
