@@ -5,6 +5,11 @@
 // given, on the real meshes whose true base is z = 0. Prints a Markdown table.
 //
 //   evaluate_extraction [--suite foundation|scan|all] [--resolution N] [--real DIR] [--paper] [--filter TEXT]
+//                       [--seeds N]
+//
+// `--seeds N` runs every scan case on N random instances (its own, drawn from
+// its label, and N - 1 others), so that a verdict does not rest on one draw of
+// the triangulation, texture and noise.
 //
 // The foundation suite: 5 bases x 4 reliefs x raised/lowered x irregular/regular.
 // The scan suite: textured and noisy backgrounds, several reliefs, a closed
@@ -49,6 +54,7 @@ struct Scan_case
 {
   RS::Case c;
   double iou_bar, base_bar; // the foundation bars, or those of the scan issue
+  int instance = 0;         // 0: the seed drawn from the label; k: the k-th other one
 };
 
 static std::vector<Scan_case> scan_cases(int resolution)
@@ -192,7 +198,8 @@ static bool run_scan_case(const Scan_case& k, int rounds, double& iou_sum, int& 
     pass = pass && warned;
   else
     pass = pass && iou >= k.iou_bar && base_error <= k.base_bar;
-  std::printf("| %-52s | %6zu | %6.4f | %6.2f%% | %d/%d | %d | %4.1f | %-4s | %5.2f | %s |\n", k.c.label().c_str(),
+  const std::string label = k.c.label() + (k.instance > 0 ? " #" + std::to_string(k.instance) : std::string());
+  std::printf("| %-52s | %6zu | %6.4f | %6.2f%% | %d/%d | %d | %4.1f | %-4s | %5.2f | %s |\n", label.c_str(),
               g.mesh.number_of_vertices(), iou, 100. * base_error, cm.found, g.number_of_components, cm.spurious,
               r.detail_scale / RS::mean_edge_length(g.mesh), r.confidence == CGAL::Relief::Extraction_confidence::low ? "low" : "high",
               r.times.total(), pass ? "pass" : "FAIL");
@@ -212,7 +219,7 @@ static bool run_scan_case(const Scan_case& k, int rounds, double& iou_sum, int& 
 
 int main(int argc, char** argv)
 {
-  int resolution = 150;
+  int resolution = 150, seeds = 1;
   std::string real_dir, filter, suite = "foundation";
   bool paper = false;
   for(int i = 1; i < argc; ++i)
@@ -225,11 +232,14 @@ int main(int argc, char** argv)
       suite = argv[++i];
     else if(!std::strcmp(argv[i], "--filter") && i + 1 < argc)
       filter = argv[++i];
+    else if(!std::strcmp(argv[i], "--seeds") && i + 1 < argc)
+      seeds = std::max(1, std::atoi(argv[++i]));
     else if(!std::strcmp(argv[i], "--paper"))
       paper = true;
     else
     {
-      std::fprintf(stderr, "usage: %s [--suite foundation|scan|all] [--resolution N] [--real DIR] [--paper] [--filter TEXT]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--suite foundation|scan|all] [--resolution N] [--real DIR] [--paper] [--filter TEXT] "
+                           "[--seeds N]\n", argv[0]);
       return 1;
     }
   }
@@ -251,8 +261,14 @@ int main(int argc, char** argv)
     {
       if(!filter.empty() && k.c.label().find(filter) == std::string::npos)
         continue;
-      ++total;
-      scan_failures += !run_scan_case(k, rounds, iou_sum, count, categories);
+      for(int instance = 0; instance < seeds; ++instance)
+      {
+        Scan_case drawn = k;
+        drawn.instance = instance;
+        drawn.c.seed = (k.c.seed + unsigned(instance) * 7919u) % 100000u;
+        ++total;
+        scan_failures += !run_scan_case(drawn, rounds, iou_sum, count, categories);
+      }
     }
     std::printf("\nscan: %d cases, mean IoU %.4f over the %d with a relief, %d below the bar\n\n", total,
                 count ? iou_sum / count : 0., count, scan_failures);
