@@ -514,7 +514,9 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     spent.compute_heights += out.times.compute_heights;
     spent.segment += out.times.segment;
     spent.refine += out.times.refine;
-    const std::size_t reliable = std::size_t(std::count(out.reliable.begin(), out.reliable.end(), char(1)));
+    std::size_t reliable = 0; // isolated vertices count as reliable, and are not used
+    for(std::size_t i = 0; i < out.reliable.size(); ++i)
+      reliable += out.reliable[i] && input.valence(i) > 0;
     const double lower = scale / std::sqrt(2.);
     if(!may_lower || !out.status.success || !out.anchored_on_reliable ||
        out.segmentation.number_of_relief > 0 || reliable >= used || lower < lowest_scale)
