@@ -53,13 +53,19 @@ def face_normals(xyz, faces):
     return np.cross(xyz[faces[:, 1]] - xyz[faces[:, 0]], xyz[faces[:, 2]] - xyz[faces[:, 0]])
 
 
-def view_axes(xyz, faces):
+def normals_cancel_out(normals):
+    """True for a closed surface: its face normals sum to almost nothing."""
+    return np.linalg.norm(normals.sum(axis=0)) < 0.05 * np.linalg.norm(normals, axis=1).sum()
+
+
+def view_axes(xyz, faces, normals=None):
     """Two axes orthogonal to the view direction, and that direction: the
     area-weighted mean normal, or a bounding-box diagonal when the normals
-    cancel out (a closed surface)."""
-    normals = face_normals(xyz, faces)
+    cancel out (a closed surface). `normals`: the faces' own, when known."""
+    if normals is None:
+        normals = face_normals(xyz, faces)
     n = normals.sum(axis=0)
-    if np.linalg.norm(n) < 0.05 * np.linalg.norm(normals, axis=1).sum():
+    if normals_cancel_out(normals):
         n = np.array([1.0, 0.8, 0.6])
     n /= np.linalg.norm(n)
     a = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
@@ -71,9 +77,9 @@ def view_axes(xyz, faces):
 def view_frame(xyz, faces):
     """The vertices seen along the view direction, and the faces that face it
     (all of them on an open surface), farthest first."""
-    u, v, n = view_axes(xyz, faces)
     normals = face_normals(xyz, faces)
-    if np.linalg.norm(normals.sum(axis=0)) < 0.05 * np.linalg.norm(normals, axis=1).sum():
+    u, v, n = view_axes(xyz, faces, normals)
+    if normals_cancel_out(normals):
         faces = faces[normals @ n > 0.0]
         # far faces first, so that the near ones are drawn over them
         faces = faces[np.argsort((xyz[faces] @ n).mean(axis=1))]

@@ -618,6 +618,16 @@ struct Stage_times
 {
   double remove_detail = 0., smooth_normals = 0., reconstruct_base = 0., compute_heights = 0., segment = 0., refine = 0.;
   double total() const { return remove_detail + smooth_normals + reconstruct_base + compute_heights + segment + refine; }
+  Stage_times& operator+=(const Stage_times& t)
+  {
+    remove_detail += t.remove_detail;
+    smooth_normals += t.smooth_normals;
+    reconstruct_base += t.reconstruct_base;
+    compute_heights += t.compute_heights;
+    segment += t.segment;
+    refine += t.refine;
+    return *this;
+  }
 };
 
 struct Component_summary

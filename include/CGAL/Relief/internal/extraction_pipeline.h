@@ -132,7 +132,8 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
 {
   const Mixture_fit& f = seg.mixture;
   // below sqrt(machine epsilon) of the size, heights are the solvers' rounding
-  const double sigma = std::max(f.sigma[0], 1e-8 * bounding_box_diagonal(m.points));
+  const double rounding = 1e-8 * bounding_box_diagonal(m.points);
+  const double sigma = std::max(f.sigma[0], rounding);
   const std::size_t n = heights.size();
   const std::size_t active = m.number_of_used_vertices();
   const bool separated = f.has_relief_component && f.mean[1] >= f.mean[0] + 4. * sigma;
@@ -145,7 +146,7 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
     x = std::abs(x - median);
   // 1.4826 median absolute deviations: one deviation of a Gaussian
   const double robust_sigma = 1.4826 * quantile(background, 0.5);
-  const double top_sigma = std::max(std::min(sigma, robust_sigma), 1e-8 * bounding_box_diagonal(m.points));
+  const double top_sigma = std::max(std::min(sigma, robust_sigma), rounding);
   const double top_level = f.mean[0] + (std::sqrt(2. * std::log(double(std::max<std::size_t>(active, 2)))) + 2.) * top_sigma;
   int count = 0;
   const std::vector<int> c = connected_components(m, seg.relief, &count);
@@ -508,18 +509,17 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   {
     Extraction_output out =
       extract_at_scale(input, opt, scale, bilaplacian, solver, progress, may_lower ? &low_passed : nullptr);
-    spent.remove_detail += out.times.remove_detail;
-    spent.smooth_normals += out.times.smooth_normals;
-    spent.reconstruct_base += out.times.reconstruct_base;
-    spent.compute_heights += out.times.compute_heights;
-    spent.segment += out.times.segment;
-    spent.refine += out.times.refine;
-    std::size_t reliable = 0; // isolated vertices count as reliable, and are not used
-    for(std::size_t i = 0; i < out.reliable.size(); ++i)
-      reliable += out.reliable[i] && input.valence(i) > 0;
+    spent += out.times;
+    // isolated vertices count as reliable, and are not used
+    const auto every_used_vertex_reliable = [&] {
+      std::size_t reliable = 0;
+      for(std::size_t i = 0; i < out.reliable.size(); ++i)
+        reliable += out.reliable[i] && input.valence(i) > 0;
+      return reliable >= used;
+    };
     const double lower = scale / std::sqrt(2.);
     if(!may_lower || !out.status.success || !out.anchored_on_reliable ||
-       out.segmentation.number_of_relief > 0 || reliable >= used || lower < lowest_scale)
+       out.segmentation.number_of_relief > 0 || lower < lowest_scale || every_used_vertex_reliable())
     {
       out.times = spent;
       return out;
