@@ -169,6 +169,43 @@ TEST(FillBaseSurface, RestoresTheTrueBaseUnderAKnownRelief)
     }
 }
 
+TEST(FillBaseSurface, KeepsTheCurvatureOfAJitteredClosedSphere)
+{
+  // The unit sphere, irregularly sampled, with reliefs 0.08 high over caps up
+  // to 25 degrees wide: the uniform bilaplacian alone (not exact on linear
+  // functions there) and the edges' offset left in (8% longer over the raised
+  // reliefs) put the fill 3.5 to 4.7% of the relief's height off the sphere.
+  for(bool lowered : {false, true})
+  {
+    const RS::Ground_truth g =
+      RS::generate(RS::labelled_case(RS::Base::closed_sphere, RS::Shape::several, lowered, 80));
+    const std::vector<bool> in = grown_truth_region(g, 2);
+    auto region = boost::make_function_property_map<V>([&](V v) { return bool(in[v]); });
+    std::vector<RS::Point> base(g.mesh.points().begin(), g.mesh.points().end());
+    const auto r = CGAL::Relief::fill_base_surface(g.mesh, region, CGAL::make_property_map(base));
+    ASSERT_TRUE(r.success) << r.message;
+    EXPECT_LT(RS::base_rms_error(g.base, base, g.label) / g.relief_height, 0.01) << (lowered ? "lowered" : "raised");
+  }
+}
+
+TEST(MeshArrays, MaxWeightedNormalsAreExactOnASphere)
+{
+  const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::closed_sphere, RS::Shape::none, false, 40));
+  namespace RI = CGAL::Relief::internal;
+  const RI::Vertex_numbering<Mesh> number(g.base);
+  const RI::Mesh_arrays m = RI::make_mesh_arrays(g.base, get(CGAL::vertex_point, g.base), number);
+  const std::vector<RI::Vec3> exact = RI::max_weighted_vertex_normals(m, m.points), area = RI::vertex_normals(m, m.points);
+  double worst_exact = 0., worst_area = 0.;
+  for(std::size_t i = 0; i < m.number_of_vertices(); ++i)
+  {
+    const RI::Vec3 radial = m.points[i].normalized();
+    worst_exact = std::max(worst_exact, (exact[i] - radial).norm());
+    worst_area = std::max(worst_area, (area[i] - radial).norm());
+  }
+  EXPECT_LT(worst_exact, 1e-9);
+  EXPECT_GT(worst_area, 1e-3); // the jittered sampling, which area weights follow
+}
+
 TEST(FillBaseSurface, RefusesARegionWithoutAnchor)
 {
   Mesh sphere;

@@ -188,7 +188,8 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
 
 /// Least-squares integration of a guidance field given per face edge: the
 /// positions minimise sum over faces f and their edges (a, b) of
-/// ||x_b - x_a - guide(f, p_b - p_a)||^2, the pinned vertices keeping `X`'s
+/// ||x_b - x_a - guide(f, k, p_b - p_a)||^2 (the edge from corner k of f to
+/// corner k + 1), the pinned vertices keeping `X`'s
 /// positions (a Poisson system on the graph Laplacian). `X` holds the input
 /// positions on entry and the result on success.
 template <typename Guide, typename Solver>
@@ -207,7 +208,7 @@ Solve_status integrate_edge_vectors(const Mesh_arrays& m, const Guide& guide, co
     for(int k = 0; k < 3; ++k)
     {
       const std::size_t a = tri[std::size_t(k)], b = tri[std::size_t((k + 1) % 3)];
-      const Vec3 g = guide(f, Vec3(X[b] - X[a]));
+      const Vec3 g = guide(f, std::size_t(k), Vec3(X[b] - X[a]));
       t.emplace_back(int(a), int(a), 1.);
       t.emplace_back(int(b), int(b), 1.);
       t.emplace_back(int(a), int(b), -1.);
@@ -254,7 +255,7 @@ Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>
       rotation[f] = Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix();
   }
   base = m.points;
-  return integrate_edge_vectors(m, [&](std::size_t f, const Vec3& e) { return Vec3(rotation[f] * e); }, pinned,
+  return integrate_edge_vectors(m, [&](std::size_t f, std::size_t, const Vec3& e) { return Vec3(rotation[f] * e); }, pinned,
                                 base, solver);
 }
 
@@ -363,6 +364,36 @@ inline std::vector<char> pinned_outside(const Mesh_arrays& m, const std::vector<
   return pinned;
 }
 
+/// Unit face normals, each the mean of its vertices' rows of `N`.
+inline std::vector<Vec3> mean_face_normals(const Mesh_arrays& m, const Eigen::MatrixXd& N)
+{
+  std::vector<Vec3> face_normals(m.faces.size());
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+  {
+    const auto& tri = m.faces[f];
+    Vec3 nf = (N.row(Eigen::Index(tri[0])) + N.row(Eigen::Index(tri[1])) + N.row(Eigen::Index(tri[2]))).transpose();
+    const double len = nf.norm();
+    face_normals[f] = len > 0. ? Vec3(nf / len) : nf;
+  }
+  return face_normals;
+}
+
+/// The guide that maps an edge of the input to its footprint on the base: a
+/// vertex at height h over the base lies at p + h n, so the edge (a, b) is the
+/// base's edge plus h_b n_b - h_a n_a (`offset`); that term taken out, what is
+/// left of the normal component goes with the projection onto the face's
+/// tangent plane. Over a curved base the offset also stretches the edge along
+/// the surface, by h times the curvature (8% for a relief of height 0.08 on
+/// the unit sphere): the projection alone keeps that.
+inline auto footprint_edges(const Mesh_arrays& m, const std::vector<Vec3>& offset, const std::vector<Vec3>& face_normals)
+{
+  return [&m, &offset, &face_normals](std::size_t f, std::size_t k, const Vec3& e) {
+    const auto& tri = m.faces[f];
+    const Vec3 d = e - (offset[tri[(k + 1) % 3]] - offset[tri[k]]);
+    return Vec3(d - d.dot(face_normals[f]) * face_normals[f]);
+  };
+}
+
 /// Replaces the base inside `region` by a surface that continues the base
 /// around it. The normals are filled first: inside the region they minimise
 /// ||L N||^2 with the normals around it fixed (eq. (3) with the region as the
@@ -448,17 +479,51 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     if(!status.success)
       return status;
   }
-  std::vector<Vec3> face_normals(m.faces.size());
-  for(std::size_t f = 0; f < m.faces.size(); ++f)
+  const std::vector<Vec3> input = base;
+  std::vector<Vec3> face_normals = mean_face_normals(m, N);
+  const std::vector<Vec3> no_offset(n, Vec3::Zero());
+  status = integrate_edge_vectors(m, footprint_edges(m, no_offset, face_normals), pinned, base, solver);
+  if(!status.success)
+    return status;
+
+  // The second fill: the offset of the relief's edges taken out, the normals
+  // filled again by the cotangent bilaplacian of the footprint's triangles.
+  // Over more than half of the surface the fill extrapolates from the smaller
+  // part (a region grown over most of a noisy closed surface): the first fill
+  // stays, the second one would amplify the noise of the pinned normals.
+  std::vector<char> free(n, 0);
+  std::size_t number_free = 0;
+  for(std::size_t i = 0; i < n; ++i)
   {
-    const auto& tri = m.faces[f];
-    Vec3 nf = (N.row(Eigen::Index(tri[0])) + N.row(Eigen::Index(tri[1])) + N.row(Eigen::Index(tri[2]))).transpose();
-    const double len = nf.norm();
-    face_normals[f] = len > 0. ? Vec3(nf / len) : nf;
+    free[i] = !pinned[i];
+    number_free += free[i];
   }
-  return integrate_edge_vectors(
-    m, [&](std::size_t f, const Vec3& e) { return Vec3(e - e.dot(face_normals[f]) * face_normals[f]); }, pinned, base,
-    solver);
+  if(2 * number_free > m.number_of_used_vertices())
+    return status;
+  std::vector<Vec3> offset(n, Vec3::Zero());
+  for(std::size_t i = 0; i < n; ++i)
+    if(!pinned[i])
+    {
+      Vec3 normal = N.row(Eigen::Index(i)).transpose();
+      const double len = normal.norm();
+      if(len > 0.)
+        normal /= len;
+      offset[i] = (input[i] - base[i]).dot(normal) * normal;
+    }
+  const auto footprint = footprint_edges(m, offset, face_normals);
+  const Sparse cotangent = cotangent_bilaplacian(m, free, [&](std::size_t f, std::size_t k) {
+    const auto& tri = m.faces[f];
+    return footprint(f, k, Vec3(input[tri[(k + 1) % 3]] - input[tri[k]]));
+  });
+  Eigen::MatrixXd second = to_matrix(max_weighted_vertex_normals(m, input));
+  // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
+  if(!solve_pinned(cotangent, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, second, solver).success)
+    return status;
+  face_normals = mean_face_normals(m, second);
+  std::vector<Vec3> refilled = input;
+  if(integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, refilled, solver).success)
+    base.swap(refilled);
+  return status;
 }
 
 /// Signed distance of every vertex to the base surface: the closest point on

@@ -332,6 +332,65 @@ struct Solve_status
   std::string reason;
 };
 
+/// The cotangent bilaplacian C M^-1 C of a triangle mesh whose edge vectors
+/// are `edge(f, k)` (face f, from its corner k to corner k + 1), for the rows of
+/// the `free` vertices only: C is the cotangent stiffness, M the lumped masses
+/// relative to their mean (so that the entries are of the order of those of
+/// L^T L). Unlike the uniform Laplacian it is exact on linear functions whatever
+/// the sampling. Only the faces within two rings of a free vertex are read.
+template <typename Edge>
+Sparse cotangent_bilaplacian(const Mesh_arrays& m, const std::vector<char>& free, const Edge& edge)
+{
+  const std::size_t n = m.number_of_vertices();
+  // the rows of the free vertices read the stiffness and mass of their 1-rings
+  std::vector<char> near(free);
+  for(std::size_t i = 0; i < n; ++i)
+    if(free[i])
+      for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+        near[m.ring[k]] = 1;
+  std::vector<Eigen::Triplet<double> > t;
+  std::vector<double> mass(n, 0.);
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+  {
+    const auto& tri = m.faces[f];
+    if(!near[tri[0]] && !near[tri[1]] && !near[tri[2]])
+      continue;
+    const Vec3 e[3] = {edge(f, 0), edge(f, 1), edge(f, 2)};
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      // the angle opposite edge k lies at corner k + 2, between e[k + 2] and -e[k + 1]
+      const Vec3 u = e[(k + 2) % 3], v = -e[(k + 1) % 3];
+      const double sine = u.cross(v).norm(), cosine = u.dot(v);
+      // a degenerate corner adds nothing rather than an infinite weight
+      const double w = sine > 1e-12 * u.norm() * v.norm() ? 0.5 * cosine / sine : 0.;
+      const int a = int(tri[k]), b = int(tri[(k + 1) % 3]);
+      t.emplace_back(a, b, -w);
+      t.emplace_back(b, a, -w);
+      t.emplace_back(a, a, w);
+      t.emplace_back(b, b, w);
+    }
+    const double third = e[0].cross(e[1]).norm() / 6.;
+    for(std::size_t v : tri)
+      mass[v] += third;
+  }
+  double mean_mass = 0.;
+  std::size_t counted = 0;
+  for(std::size_t i = 0; i < n; ++i)
+    if(near[i] && mass[i] > 0.)
+    {
+      mean_mass += mass[i];
+      ++counted;
+    }
+  mean_mass = counted > 0 ? mean_mass / double(counted) : 1.;
+  Eigen::VectorXd inverse_mass = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  for(std::size_t i = 0; i < n; ++i)
+    if(near[i] && mass[i] > 0.)
+      inverse_mass[static_cast<Eigen::Index>(i)] = mean_mass / mass[i];
+  Sparse C(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  C.setFromTriplets(t.begin(), t.end());
+  return Sparse(C * inverse_mass.asDiagonal() * C);
+}
+
 /// Solves (A + diag(d)) X = B for the free rows of the n x 3 unknown X, the
 /// pinned rows of X being given; `diagonal` (d, n values, none when null) is
 /// added to the free block as it is built, so that a large A is not copied to
