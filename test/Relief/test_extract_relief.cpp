@@ -341,12 +341,17 @@ TEST(ScanInput, SeveralReliefsGetOneComponentEach)
 
 TEST(ScanInput, ClosedSphereWithSixReliefsNeedsNoOption)
 {
-  const Scan_quality q = run_scan_case(scan_case(RS::Base::closed_sphere, RS::Shape::several, 0., false, 0.));
-  EXPECT_TRUE(q.result.anchored_on_background_patch);
-  EXPECT_EQ(q.components.found, 6);
-  EXPECT_EQ(q.components.spurious, 0);
-  EXPECT_GE(q.iou, 0.97);
-  EXPECT_LE(q.base_error, 0.05); // measured 4.5%: above the foundation's 3%, see the manual
+  // the foundation's bars, raised and lowered (measured 1.05% and 1.46%)
+  for(bool lowered : {false, true})
+  {
+    const Scan_quality q =
+      run_scan_case(scan_case(RS::Base::closed_sphere, RS::Shape::several, 0., false, 0., lowered));
+    EXPECT_TRUE(q.result.anchored_on_background_patch);
+    EXPECT_EQ(q.components.found, 6);
+    EXPECT_EQ(q.components.spurious, 0);
+    EXPECT_GE(q.iou, 0.97);
+    EXPECT_LE(q.base_error, 0.03) << (lowered ? "lowered" : "raised");
+  }
 }
 
 TEST(ScanInput, NoReliefIsAValidAnswer)

@@ -15,12 +15,20 @@ namespace Relief {
 /// @brief replaces the base surface inside a region by the smoothest surface
 /// that continues the base around it.
 ///
-/// The base positions inside `region` minimise the squared norm of the uniform
-/// Laplacian of the base (a C1, bi-Laplacian fill, like
-/// `CGAL::Polygon_mesh_processing::fair()` with continuity 1, but with weights
-/// that do not depend on the relief's own geometry, and a symmetric positive
-/// definite system). Planes and quadrics are reproduced, so once the relief is
-/// known this restores the base under it. Border vertices never move.
+/// The normals inside `region` are filled by a bi-Laplacian system (C1, like
+/// `CGAL::Polygon_mesh_processing::fair()` with continuity 1, but on the
+/// normals, which are nearly linear on spheres and cylinders where positions
+/// are not), every edge is projected onto the tangent plane of the filled
+/// normals, and the projected edges are integrated by a Poisson system pinned
+/// outside the region. A second fill then takes out of every edge the offset
+/// that its heights over the first fill add to it, and fills the normals again
+/// with the cotangent bi-Laplacian of the footprint's triangles, exact on
+/// linear functions whatever the sampling (see the user manual). Once the
+/// relief is known this restores the base under it: within 0.35% of the relief
+/// height under the reliefs of the irregularly sampled unit sphere of the
+/// tests. Border vertices never move. Every position is read from
+/// `base_points`: outside `region` it is the base, inside it (the relief,
+/// typically) its edges are the ones projected and integrated.
 ///
 /// @tparam TriangleMesh a model of `FaceListGraph`, with triangle faces
 /// @tparam RegionMap a model of `ReadablePropertyMap`, vertex descriptors to `bool`
@@ -28,7 +36,7 @@ namespace Relief {
 ///
 /// @param tmesh the mesh whose connectivity the base surface shares
 /// @param region `true` for the vertices whose base position is recomputed
-/// @param base_points the base positions: read outside `region`, written inside
+/// @param base_points the positions: read everywhere, written inside `region`
 /// @param np optional named parameters among:
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{sparse_linear_solver}
