@@ -403,7 +403,10 @@ inline auto footprint_edges(const Mesh_arrays& m, const std::vector<Vec3>& offse
 /// region (Section 3.2 with projection instead of rotation, so that the lengths
 /// are those of the base and not of the relief's slopes). Filling normals rather
 /// than positions reproduces spheres and cylinders to high order: their normals
-/// are nearly linear, while their positions are not. Border vertices never move.
+/// are nearly linear, while their positions are not. A second normal fill
+/// follows: the edges' offset over the first base taken out, the cotangent
+/// bilaplacian of their footprint, pinned Max-weighted normals (see the body;
+/// exact where the uniform one follows the sampling). Border vertices never move.
 ///
 /// With `fill_positions`, the positions themselves minimise ||L X||^2 instead:
 /// less accurate on curved bases (quartic terms are lost), but a region pinned
