@@ -484,8 +484,9 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   }
   const std::vector<Vec3> input = base;
   std::vector<Vec3> face_normals = mean_face_normals(m, N);
-  const std::vector<Vec3> no_offset(n, Vec3::Zero());
-  status = integrate_edge_vectors(m, footprint_edges(m, no_offset, face_normals), pinned, base, solver);
+  // the first fill integrates the edges as they are
+  std::vector<Vec3> offset(n, Vec3::Zero());
+  status = integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, base, solver);
   if(!status.success)
     return status;
 
@@ -496,16 +497,9 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   // patch: the first fill stays, which the uniform operator keeps smoother
   // (the second inflated such a sphere by 0.06 where the first found nothing;
   // the clean closed spheres of the evaluation are pinned on 25% and more).
-  std::vector<char> free(n, 0);
-  std::size_t number_free = 0;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    free[i] = !pinned[i];
-    number_free += free[i];
-  }
+  const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
   if(10 * number_free > 9 * m.number_of_used_vertices())
     return status;
-  std::vector<Vec3> offset(n, Vec3::Zero());
   for(std::size_t i = 0; i < n; ++i)
     if(!pinned[i])
     {
@@ -516,7 +510,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
       offset[i] = (input[i] - base[i]).dot(normal) * normal;
     }
   const auto footprint = footprint_edges(m, offset, face_normals);
-  const Sparse cotangent = cotangent_bilaplacian(m, free, [&](std::size_t f, std::size_t k) {
+  const Sparse cotangent = cotangent_bilaplacian(m, pinned, [&](std::size_t f, std::size_t k) {
     const auto& tri = m.faces[f];
     return footprint(f, k, Vec3(input[tri[(k + 1) % 3]] - input[tri[k]]));
   });

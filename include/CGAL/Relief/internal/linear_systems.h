@@ -334,20 +334,23 @@ struct Solve_status
 
 /// The cotangent bilaplacian C M^-1 C of a triangle mesh whose edge vectors
 /// are `edge(f, k)` (face f, from its corner k to corner k + 1), for the rows of
-/// the `free` vertices only: C is the cotangent stiffness, M the lumped masses
+/// the vertices not `pinned` only: C is the cotangent stiffness, M the lumped masses
 /// relative to their mean (so that the entries are of the order of those of
 /// L^T L). Unlike the uniform Laplacian it is exact on linear functions whatever
 /// the sampling. Only the faces within two rings of a free vertex are read.
 template <typename Edge>
-Sparse cotangent_bilaplacian(const Mesh_arrays& m, const std::vector<char>& free, const Edge& edge)
+Sparse cotangent_bilaplacian(const Mesh_arrays& m, const std::vector<char>& pinned, const Edge& edge)
 {
   const std::size_t n = m.number_of_vertices();
   // the rows of the free vertices read the stiffness and mass of their 1-rings
-  std::vector<char> near(free);
+  std::vector<char> near(n, 0);
   for(std::size_t i = 0; i < n; ++i)
-    if(free[i])
+    if(!pinned[i])
+    {
+      near[i] = 1;
       for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
         near[m.ring[k]] = 1;
+    }
   std::vector<Eigen::Triplet<double> > t;
   std::vector<double> mass(n, 0.);
   for(std::size_t f = 0; f < m.faces.size(); ++f)

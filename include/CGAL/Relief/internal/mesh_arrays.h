@@ -211,6 +211,17 @@ inline Vec3 face_normal(const Mesh_arrays& m, const std::vector<Vec3>& pts, std:
   return (pts[t[1]] - pts[t[0]]).cross(pts[t[2]] - pts[t[0]]);
 }
 
+/// Scales every nonzero vector to unit length.
+inline void normalize_each(std::vector<Vec3>& vectors)
+{
+  for(Vec3& v : vectors)
+  {
+    const double l = v.norm();
+    if(l > 0.)
+      v /= l;
+  }
+}
+
 /// Area-weighted vertex normals of the surface with positions `pts`.
 inline std::vector<Vec3> vertex_normals(const Mesh_arrays& m, const std::vector<Vec3>& pts)
 {
@@ -221,12 +232,7 @@ inline std::vector<Vec3> vertex_normals(const Mesh_arrays& m, const std::vector<
     for(std::size_t v : m.faces[f])
       nrm[v] += fn;
   }
-  for(Vec3& n : nrm)
-  {
-    const double l = n.norm();
-    if(l > 0.)
-      n /= l;
-  }
+  normalize_each(nrm);
   return nrm;
 }
 
@@ -247,12 +253,7 @@ inline std::vector<Vec3> max_weighted_vertex_normals(const Mesh_arrays& m, const
       if(d > 0.)
         nrm[a] += e1.cross(e2) / d;
     }
-  for(Vec3& n : nrm)
-  {
-    const double l = n.norm();
-    if(l > 0.)
-      n /= l;
-  }
+  normalize_each(nrm);
   return nrm;
 }
 
