@@ -281,7 +281,7 @@ Scan_quality run_scan_case(const RS::Case& c)
 
 TEST(ScanInput, TexturedBackgroundStaysBackground)
 {
-  // seven of the 32 textured cases of the evaluation, at least one per base (29 of the 32 meet the bar)
+  // nine of the 32 textured cases of the evaluation, at least one per base (30 of the 32 meet the bar)
   for(const RS::Case& c : {scan_case(RS::Base::plane, RS::Shape::disc, 0.15, true, 0., true),
                            // half of the periodic texture left in the base by a refill at the detail
                            // scale bent it by 7.6% (plane) and 5.7% (sphere) of the relief's height
@@ -294,7 +294,11 @@ TEST(ScanInput, TexturedBackgroundStaysBackground)
                            scan_case(RS::Base::saddle, RS::Shape::ring, 0.15, true, 0.),
                            // the first base bulges inside the ring, which widened the mixture's
                            // background deviation until the ring was not significant
-                           scan_case(RS::Base::sphere, RS::Shape::ring, 0.15, false, 0., true)})
+                           scan_case(RS::Base::sphere, RS::Shape::ring, 0.15, false, 0., true),
+                           // the eroded reliable set's plateau starts at 12 h, where the smoothing
+                           // refill sank the base by 7.8% and 9.2%: the next finer scale is kept
+                           scan_case(RS::Base::sphere, RS::Shape::strokes, 0.15, false, 0.),
+                           scan_case(RS::Base::sphere, RS::Shape::several, 0.15, false, 0.)})
   {
     const Scan_quality q = run_scan_case(c);
     EXPECT_GE(q.iou, 0.95) << c.label();
@@ -314,6 +318,20 @@ TEST(ScanInput, NoisyPositions)
     EXPECT_LE(q.base_error, 0.05) << c.label();
     EXPECT_EQ(q.components.spurious, 0) << c.label();
   }
+}
+
+TEST(ScanInput, GivenDetailScaleIsKept)
+{
+  // the automatic choice may move to a finer scale after the fact; a given one never moves
+  const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::plane, RS::Shape::disc, false, 60, 0., false, 0.03));
+  const auto automatic = CGAL::Relief::extract_relief(g.mesh);
+  ASSERT_TRUE(automatic.success) << automatic.message;
+  ASSERT_GT(automatic.detail_scale, 0.);
+  const double given_scale = 1.5 * automatic.detail_scale;
+  const auto given = CGAL::Relief::extract_relief(g.mesh, RP::detail_scale(given_scale));
+  ASSERT_TRUE(given.success) << given.message;
+  EXPECT_EQ(given.detail_scale, given_scale);
+  EXPECT_GT(given.number_of_relief_vertices, 0u);
 }
 
 TEST(ScanInput, SeveralReliefsGetOneComponentEach)

@@ -128,7 +128,9 @@ struct Extraction_result : Segmentation_result
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{automatic: the smallest of 0, 2, 4, 6, 8, 12 and 16 mean edge lengths (at most
 ///       a quarter of the smoothing scale) that keeps 90% of the largest eroded set of reliable normals;
-///       0 when that set is below a tenth of the surface and below ten times the set of the surface as it is}
+///       0 when that set is below a tenth of the surface and below ten times the set of the surface as it is;
+///       when a relief is found there, the next finer candidate is tried too and the run whose relief stands
+///       out more clearly from the background is kept}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{region_of_interest_map}
 ///     \cgalParamDescription{a vertex property map to `bool`: only the faces whose three vertices are

@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <map>
 
 namespace CGAL {
@@ -54,6 +55,12 @@ using Progress = std::function<void(const std::string&)>;
 /// The smoothed normals are those of each low-passed surface: eq. (1)'s weights
 /// fall where the normals vary, so on the raw textured surface they would fall
 /// everywhere and flatten a curved base with the texture.
+/// The detail scale's candidates, finest first, in mean edge lengths `h`.
+inline std::vector<double> detail_scale_candidates(double h)
+{
+  return {0., 2. * h, 4. * h, 6. * h, 8. * h, 12. * h, 16. * h};
+}
+
 template <typename Solver>
 Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options& opt, double smoothing_scale,
                                  const std::vector<Vec3>& input_smoothed_normals, const Sparse& bilaplacian,
@@ -68,7 +75,7 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
   std::vector<double> scales;
   std::vector<std::vector<Vec3> > positions, smoothed;
   std::vector<std::ptrdiff_t> kept;
-  for(double candidate : {0., 2. * h, 4. * h, 6. * h, 8. * h, 12. * h, 16. * h})
+  for(double candidate : detail_scale_candidates(h))
   {
     if(candidate > largest)
       break;
@@ -255,7 +262,10 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     else
     {
       out.detail_scale = opt.detail_scale;
-      out.status = low_pass_positions(input, opt.detail_scale, filtered, solver, bilaplacian);
+      if(low_passed != nullptr && low_passed->count(opt.detail_scale) > 0)
+        filtered = low_passed->at(opt.detail_scale);
+      else
+        out.status = low_pass_positions(input, opt.detail_scale, filtered, solver, bilaplacian);
     }
     if(!out.status.success)
       return out;
@@ -477,6 +487,52 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   return out;
 }
 
+/// How clearly the relief stands out of its background: the distance between
+/// the mixture's two means in background deviations.
+inline double relief_separation(const Extraction_output& out)
+{
+  const Mixture_fit& f = out.segmentation.mixture;
+  return (f.mean[1] - f.mean[0]) / std::max(f.sigma[0], std::numeric_limits<double>::min());
+}
+
+/// The chosen detail scale is the start of the eroded reliable set's plateau,
+/// which the set reaches only once the texture's bumps are gone everywhere: one
+/// candidate finer often cleans the background enough, keeps more of the
+/// relief's slopes, and its smoothing refill (whose error grows as the fourth
+/// power of its cut-off on a curved base) bends less. The extraction is run
+/// again there, and the run whose relief stands out more clearly from its
+/// background (relief_separation()) is kept; a finer run that finds no relief
+/// is not. On the scan suite (`evaluate_extraction --suite scan`) the finer run
+/// wins where the plateau comes too late (strokes and four reliefs on a sphere
+/// under periodic texture at 12 h: base error 7.8% and 9.2% before) and loses
+/// where it is right, its separation then being the lower.
+template <typename Solver>
+void try_finer_detail_scale(const Mesh_arrays& input, const Extraction_options& opt, double smoothing_scale,
+                            const Sparse& bilaplacian, Solver& solver, const Progress& progress,
+                            std::map<double, std::vector<Vec3> >* low_passed, Extraction_output& out,
+                            Stage_times& spent)
+{
+  if(!out.status.success || out.detail_scale <= 0. || out.segmentation.number_of_relief == 0 ||
+     out.segmentation.user_threshold)
+    return;
+  double finer = 0.;
+  for(double candidate : detail_scale_candidates(input.mean_edge_length))
+    if(candidate < out.detail_scale * (1. - 1e-9))
+      finer = candidate;
+  if(finer <= 0.)
+    return;
+  if(progress)
+    progress("trying the next finer detail scale");
+  Extraction_options finer_options = opt;
+  finer_options.detail_scale = finer;
+  Extraction_output other = extract_at_scale(input, finer_options, smoothing_scale, bilaplacian, solver, progress,
+                                             low_passed);
+  spent += other.times;
+  if(other.status.success && other.segmentation.number_of_relief > 0 &&
+     relief_separation(other) > relief_separation(out))
+    out = std::move(other);
+}
+
 /// The whole extraction. On a closed surface the default smoothing scale, half
 /// the bounding box's diagonal, is the size of the object itself: the smoothed
 /// surface is a blob that agrees with the base nowhere but at a few points
@@ -521,6 +577,8 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     if(!may_lower || !out.status.success || !out.anchored_on_reliable ||
        out.segmentation.number_of_relief > 0 || lower < lowest_scale || every_used_vertex_reliable())
     {
+      if(opt.detail_scale < 0.)
+        try_finer_detail_scale(input, opt, scale, bilaplacian, solver, progress, &low_passed, out, spent);
       out.times = spent;
       return out;
     }
