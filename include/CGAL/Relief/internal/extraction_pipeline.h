@@ -37,6 +37,12 @@ private:
 
 using Progress = std::function<void(const std::string&)>;
 
+/// The detail scale's candidates, finest first: multiples of the mean edge length `h`.
+inline std::vector<double> detail_scale_candidates(double h)
+{
+  return {0., 2. * h, 4. * h, 6. * h, 8. * h, 12. * h, 16. * h};
+}
+
 /// Fine detail (a texture, scan noise) makes every normal disagree with the
 /// smoothed surface, so that the reliable set shrinks to scattered points that
 /// the erosion removes. The positions are low-passed at 0, 2h, 4h, 6h, 8h, 12h, 16h (h
@@ -47,7 +53,8 @@ using Progress = std::function<void(const std::string&)>;
 /// low-pass as the data allow (and none when no scale gives back a tenth of
 /// the surface or ten times the set of the surface as it is); when the surface
 /// as it is already keeps half of its vertices reliable, nothing is removed and
-/// no other scale is tried.
+/// no other scale is tried. The extraction may then keep the next finer
+/// candidate instead (try_finer_detail_scale()).
 /// `filtered` receives the positions at that scale. `low_passed`, when given,
 /// keeps the low-passed positions of each candidate from call to call (they do
 /// not depend on the smoothing scale).
@@ -55,12 +62,6 @@ using Progress = std::function<void(const std::string&)>;
 /// The smoothed normals are those of each low-passed surface: eq. (1)'s weights
 /// fall where the normals vary, so on the raw textured surface they would fall
 /// everywhere and flatten a curved base with the texture.
-/// The detail scale's candidates, finest first, in mean edge lengths `h`.
-inline std::vector<double> detail_scale_candidates(double h)
-{
-  return {0., 2. * h, 4. * h, 6. * h, 8. * h, 12. * h, 16. * h};
-}
-
 template <typename Solver>
 Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options& opt, double smoothing_scale,
                                  const std::vector<Vec3>& input_smoothed_normals, const Sparse& bilaplacian,
