@@ -43,6 +43,82 @@ inline std::vector<double> detail_scale_candidates(double h)
   return {0., 2. * h, 4. * h, 6. * h, 8. * h, 12. * h, 16. * h};
 }
 
+/// What the detail scale's search computed, kept for a later run: the
+/// low-passed positions of each candidate (they depend on the mesh only) and
+/// the smoothed normals of those surfaces at one smoothing scale.
+struct Detail_cache
+{
+  std::map<double, std::vector<Vec3> > positions;
+  std::map<double, std::vector<Vec3> > normals;
+  double normals_smoothing_scale = -1.;
+  // a surface that may be run again at a lower smoothing scale needs them all
+  bool keep_every_position = false;
+
+  /// Drops what a run with detail scale `scale` at the current smoothing scale
+  /// alone may use again: every other candidate (positions too unless
+  /// `keep_every_position`).
+  void keep_only(double scale)
+  {
+    for(auto* kept : {&normals, &positions})
+    {
+      if(kept == &positions && keep_every_position)
+        continue;
+      for(auto it = kept->begin(); it != kept->end();)
+        it = it->first == scale ? std::next(it) : kept->erase(it);
+    }
+  }
+};
+
+/// The candidate just below `scale`, 0 when there is none.
+inline double finer_detail_scale(double h, double scale)
+{
+  double finer = 0.;
+  for(double candidate : detail_scale_candidates(h))
+    if(candidate < scale * (1. - 1e-9))
+      finer = candidate;
+  return finer;
+}
+
+/// `points` receives the positions of `m` low-passed at `scale`, from `cache`
+/// when it has them (which then keeps them).
+template <typename Solver>
+Solve_status cached_low_pass(const Mesh_arrays& m, double scale, const Sparse& bilaplacian, Solver& solver,
+                             Detail_cache& cache, std::vector<Vec3>& points)
+{
+  if(cache.positions.count(scale) > 0)
+  {
+    points = cache.positions.at(scale);
+    return Solve_status();
+  }
+  const Solve_status status = low_pass_positions(m, scale, points, solver, bilaplacian);
+  if(status.success)
+    cache.positions[scale] = points;
+  return status;
+}
+
+/// `normals` receives the smoothed normals at `smoothing_scale` of `low`, the
+/// surface low-passed at `scale`, from `cache` when it has them.
+template <typename Solver>
+Solve_status cached_smoothed_normals(const Mesh_arrays& low, double scale, double smoothing_scale,
+                                     const Sparse& bilaplacian, Solver& solver, Detail_cache& cache,
+                                     std::vector<Vec3>& normals)
+{
+  if(cache.normals_smoothing_scale == smoothing_scale && cache.normals.count(scale) > 0)
+  {
+    normals = cache.normals.at(scale);
+    return Solve_status();
+  }
+  const Solve_status status = smoothed_surface_normals(low, smoothing_scale, solver, normals, &bilaplacian);
+  if(status.success)
+  {
+    if(cache.normals_smoothing_scale != smoothing_scale)
+      cache.normals.clear();
+    cache.normals_smoothing_scale = smoothing_scale;
+    cache.normals[scale] = normals;
+  }
+  return status;
+}
+
 /// Fine detail (a texture, scan noise) makes every normal disagree with the
 /// smoothed surface, so that the reliable set shrinks to scattered points that
 /// the erosion removes. The positions are low-passed at 0, 2h, 4h, 6h, 8h, 12h, 16h (h
@@ -55,9 +131,8 @@ inline std::vector<double> detail_scale_candidates(double h)
 /// as it is already keeps half of its vertices reliable, nothing is removed and
 /// no other scale is tried. The extraction may then keep the next finer
 /// candidate instead (try_finer_detail_scale()).
-/// `filtered` receives the positions at that scale. `low_passed`, when given,
-/// keeps the low-passed positions of each candidate from call to call (they do
-/// not depend on the smoothing scale).
+/// `filtered` receives the positions at that scale; `cache` keeps what was
+/// computed for every candidate, for this call and the next ones.
 ///
 /// The smoothed normals are those of each low-passed surface: eq. (1)'s weights
 /// fall where the normals vary, so on the raw textured surface they would fall
@@ -67,44 +142,36 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
                                  const std::vector<Vec3>& input_smoothed_normals, const Sparse& bilaplacian,
                                  Solver& solver, double& scale, std::vector<Vec3>& filtered,
                                  std::vector<Vec3>& smoothed_normals,
-                                 std::map<double, std::vector<Vec3> >* low_passed = nullptr)
+                                 Detail_cache& cache)
 {
   const double h = m.mean_edge_length;
   const double largest = 0.25 * smoothing_scale;
   const std::size_t active = m.number_of_used_vertices();
   Solve_status status;
   std::vector<double> scales;
-  std::vector<std::vector<Vec3> > positions, smoothed;
   std::vector<std::ptrdiff_t> kept;
+  Mesh_arrays low; // the mesh with the positions of each candidate in turn
   for(double candidate : detail_scale_candidates(h))
   {
     if(candidate > largest)
       break;
-    std::vector<Vec3> points = m.points, normals = input_smoothed_normals;
+    std::vector<Vec3> normals = input_smoothed_normals;
     if(candidate > 0.)
     {
-      if(low_passed != nullptr && low_passed->count(candidate) > 0)
-        points = low_passed->at(candidate);
-      else
-      {
-        status = low_pass_positions(m, candidate, points, solver, bilaplacian);
-        if(!status.success)
-          return status;
-        if(low_passed != nullptr)
-          (*low_passed)[candidate] = points;
-      }
-      Mesh_arrays low = m;
-      low.points = points;
-      status = smoothed_surface_normals(low, smoothing_scale, solver, normals, &bilaplacian);
+      if(low.points.empty())
+        low = m;
+      status = cached_low_pass(m, candidate, bilaplacian, solver, cache, low.points);
+      if(!status.success)
+        return status;
+      status = cached_smoothed_normals(low, candidate, smoothing_scale, bilaplacian, solver, cache, normals);
       if(!status.success)
         return status;
     }
+    const std::vector<Vec3>& points = candidate > 0. ? low.points : m.points;
     const std::vector<char> agree = normals_agreeing(m, vertex_normals(m, points), normals, opt.reliable_normal_cosine);
     const std::vector<char> eroded = dilate(m, agree, opt.reliable_erosion_rings, false);
     scales.push_back(candidate);
     kept.push_back(std::count(eroded.begin(), eroded.end(), 1));
-    positions.push_back(std::move(points));
-    smoothed.push_back(std::move(normals));
     // coherent background over most of the surface as it is: no detail to remove
     if(candidate == 0. && 2 * kept.back() >= std::ptrdiff_t(active))
       break;
@@ -120,8 +187,8 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
     while(10 * kept[k] < 9 * best)
       ++k;
   scale = scales[k];
-  filtered.swap(positions[k]);
-  smoothed_normals.swap(smoothed[k]);
+  filtered = scale > 0. ? cache.positions.at(scale) : m.points;
+  smoothed_normals = scale > 0. ? cache.normals.at(scale) : input_smoothed_normals;
   return status;
 }
 
@@ -229,7 +296,7 @@ inline void add_warnings(const Mesh_arrays& m, Extraction_output& out)
 template <typename Solver>
 Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_options& opt, double smoothing_scale,
                                    const Sparse& bilaplacian, Solver& solver, const Progress& progress,
-                                   std::map<double, std::vector<Vec3> >* low_passed)
+                                   Detail_cache& cache)
 {
   Extraction_output out;
   out.smoothing_scale = smoothing_scale;
@@ -240,11 +307,15 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     active[i] = input.valence(i) > 0;
 
   Stopwatch clock;
-  say("smoothing normals");
   std::vector<Vec3> smoothed_normals;
-  out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, &bilaplacian);
-  if(!out.status.success)
-    return out;
+  // a given detail scale uses the normals of its low-passed surface only
+  if(opt.detail_scale <= 0.)
+  {
+    say("smoothing normals");
+    out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, &bilaplacian);
+    if(!out.status.success)
+      return out;
+  }
   out.times.smooth_normals = clock.lap();
 
   // The base and the labels are sought on the surface without its fine detail;
@@ -258,15 +329,14 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     {
       const std::vector<Vec3> input_smoothed = smoothed_normals;
       out.status = choose_detail_scale(input, opt, smoothing_scale, input_smoothed, bilaplacian, solver,
-                                       out.detail_scale, filtered, smoothed_normals, low_passed);
+                                       out.detail_scale, filtered, smoothed_normals, cache);
+      // what the finer detail scale's run needs, or the next run's search
+      cache.keep_only(finer_detail_scale(input.mean_edge_length, out.detail_scale));
     }
     else
     {
       out.detail_scale = opt.detail_scale;
-      if(low_passed != nullptr && low_passed->count(opt.detail_scale) > 0)
-        filtered = low_passed->at(opt.detail_scale);
-      else
-        out.status = low_pass_positions(input, opt.detail_scale, filtered, solver, bilaplacian);
+      out.status = cached_low_pass(input, opt.detail_scale, bilaplacian, solver, cache, filtered);
     }
     if(!out.status.success)
       return out;
@@ -275,7 +345,8 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
       without_detail = input;
       without_detail.points.swap(filtered);
       if(opt.detail_scale > 0.)
-        out.status = smoothed_surface_normals(without_detail, smoothing_scale, solver, smoothed_normals, &bilaplacian);
+        out.status = cached_smoothed_normals(without_detail, opt.detail_scale, smoothing_scale, bilaplacian, solver,
+                                             cache, smoothed_normals);
       if(!out.status.success)
         return out;
     }
@@ -510,16 +581,12 @@ inline double relief_separation(const Extraction_output& out)
 template <typename Solver>
 void try_finer_detail_scale(const Mesh_arrays& input, const Extraction_options& opt, double smoothing_scale,
                             const Sparse& bilaplacian, Solver& solver, const Progress& progress,
-                            std::map<double, std::vector<Vec3> >* low_passed, Extraction_output& out,
-                            Stage_times& spent)
+                            Detail_cache& cache, Extraction_output& out, Stage_times& spent)
 {
   if(!out.status.success || out.detail_scale <= 0. || out.segmentation.number_of_relief == 0 ||
      out.segmentation.user_threshold)
     return;
-  double finer = 0.;
-  for(double candidate : detail_scale_candidates(input.mean_edge_length))
-    if(candidate < out.detail_scale * (1. - 1e-9))
-      finer = candidate;
+  const double finer = finer_detail_scale(input.mean_edge_length, out.detail_scale);
   if(finer <= 0.)
     return;
   if(progress)
@@ -527,7 +594,7 @@ void try_finer_detail_scale(const Mesh_arrays& input, const Extraction_options& 
   Extraction_options finer_options = opt;
   finer_options.detail_scale = finer;
   Extraction_output other = extract_at_scale(input, finer_options, smoothing_scale, bilaplacian, solver, progress,
-                                             low_passed);
+                                             cache);
   spent += other.times;
   if(other.status.success && other.segmentation.number_of_relief > 0 &&
      relief_separation(other) > relief_separation(out))
@@ -557,15 +624,17 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   const double lowest_scale = 16. * input.mean_edge_length;
   const std::size_t used = input.number_of_used_vertices();
   // only a surface without boundary may be run again; the low-passed positions
-  // of the detail scale's candidates are then kept for the next run
+  // of the detail scale's candidates are then kept for the next run, and for
+  // the finer detail scale's run
   const bool may_lower = opt.smoothing_scale <= 0. && !input.has_border();
-  std::map<double, std::vector<Vec3> > low_passed;
+  Detail_cache cache;
+  cache.keep_every_position = may_lower;
   Stage_times spent;
   spent.smooth_normals = build_seconds;
   for(;;)
   {
     Extraction_output out =
-      extract_at_scale(input, opt, scale, bilaplacian, solver, progress, may_lower ? &low_passed : nullptr);
+      extract_at_scale(input, opt, scale, bilaplacian, solver, progress, cache);
     spent += out.times;
     // isolated vertices count as reliable, and are not used
     const auto every_used_vertex_reliable = [&] {
@@ -579,7 +648,7 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
        out.segmentation.number_of_relief > 0 || lower < lowest_scale || every_used_vertex_reliable())
     {
       if(opt.detail_scale < 0.)
-        try_finer_detail_scale(input, opt, scale, bilaplacian, solver, progress, &low_passed, out, spent);
+        try_finer_detail_scale(input, opt, scale, bilaplacian, solver, progress, cache, out, spent);
       out.times = spent;
       return out;
     }
