@@ -6,6 +6,11 @@ target_link_libraries(relief PRIVATE CGAL_Relief)
 add_executable(relief_generate relief_generate.cpp)
 target_link_libraries(relief_generate PRIVATE Relief_synthetic)
 
+# Both programs of the quick start in one target, built in parallel (the
+# Makefile generator builds targets named on one command line one at a time)
+add_custom_target(relief_programs)
+add_dependencies(relief_programs relief relief_generate)
+
 # One small program per public function
 foreach(example extract_relief smooth_normals reconstruct_base_surface fill_base_surface
                 compute_relief_heights segment_relief edit_relief relief_editor)
