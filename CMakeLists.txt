@@ -62,10 +62,28 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/CGAL_ReliefConfig.cmake
   "include(CMakeFindDependencyMacro)\nfind_dependency(CGAL)\nfind_dependency(Eigen3)\ninclude(CGAL_Eigen3_support)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/CGAL_ReliefTargets.cmake)\n")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_ReliefConfig.cmake DESTINATION lib/cmake/CGAL_Relief)
 
-# Synthetic data generator and quality measures, shared by examples, tests and benchmarks.
+# The extraction pipeline compiled once for the project's own programs: each
+# program that extracts instantiated it before, which was most of the build time.
+# The library stays header-only; a user's program may link the same target.
+option(RELIEF_SEPARATE_EXTRACTION_CORE "Compile the extraction pipeline once for the tests, examples and benchmarks" ON)
+if(RELIEF_SEPARATE_EXTRACTION_CORE)
+  add_library(CGAL_Relief_extraction_core STATIC src/Relief/extraction_core.cpp)
+  add_library(CGAL::Relief_extraction_core ALIAS CGAL_Relief_extraction_core)
+  target_link_libraries(CGAL_Relief_extraction_core PUBLIC CGAL_Relief)
+  target_compile_definitions(CGAL_Relief_extraction_core PUBLIC CGAL_RELIEF_SEPARATE_EXTRACTION_CORE)
+  set(RELIEF_LIBRARY CGAL_Relief_extraction_core)
+else()
+  set(RELIEF_LIBRARY CGAL_Relief)
+endif()
+
+# Synthetic data generator and quality measures, shared by examples, tests and
+# benchmarks; the generator is compiled once (needing CGAL only, it builds beside
+# the extraction core, not after it).
+add_library(Relief_synthetic_generator STATIC examples/Relief/synthetic/synthetic_relief.cpp)
+target_include_directories(Relief_synthetic_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/examples/Relief)
+target_link_libraries(Relief_synthetic_generator PUBLIC CGAL::CGAL)
 add_library(Relief_synthetic INTERFACE)
-target_include_directories(Relief_synthetic INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/examples/Relief)
-target_link_libraries(Relief_synthetic INTERFACE CGAL_Relief)
+target_link_libraries(Relief_synthetic INTERFACE Relief_synthetic_generator ${RELIEF_LIBRARY})
 
 if(RELIEF_BUILD_EXAMPLES)
   add_subdirectory(examples/Relief)
@@ -82,6 +100,12 @@ if(RELIEF_BUILD_FUZZER)
   target_link_libraries(fuzz_read_extract PRIVATE CGAL_Relief)
   target_compile_options(fuzz_read_extract PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   target_link_options(fuzz_read_extract PRIVATE -fsanitize=fuzzer,address,undefined)
+  # the harness and its seed corpus's program, built in parallel
+  add_custom_target(fuzz_programs)
+  add_dependencies(fuzz_programs fuzz_read_extract)
+  if(TARGET make_fuzz_corpus)
+    add_dependencies(fuzz_programs make_fuzz_corpus)
+  endif()
 endif()
 if(RELIEF_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Relief)

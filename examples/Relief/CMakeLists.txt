@@ -1,6 +1,6 @@
 # The relief tool
 add_executable(relief tool/relief.cpp)
-target_link_libraries(relief PRIVATE CGAL_Relief)
+target_link_libraries(relief PRIVATE ${RELIEF_LIBRARY})
 
 # Synthetic data with ground truth
 add_executable(relief_generate relief_generate.cpp)
