@@ -344,9 +344,10 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     {
       without_detail = input;
       without_detail.points.swap(filtered);
+      // a given detail scale has no finer run and a run at a lower smoothing
+      // scale smooths again: these normals are not kept
       if(opt.detail_scale > 0.)
-        out.status = cached_smoothed_normals(without_detail, opt.detail_scale, smoothing_scale, bilaplacian, solver,
-                                             cache, smoothed_normals);
+        out.status = smoothed_surface_normals(without_detail, smoothing_scale, solver, smoothed_normals, &bilaplacian);
       if(!out.status.success)
         return out;
     }
