@@ -63,8 +63,8 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/CGAL_ReliefConfig.cmake
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_ReliefConfig.cmake DESTINATION lib/cmake/CGAL_Relief)
 
 # The extraction pipeline compiled once for the project's own programs: each
-# program that extracts instantiated it before, which was most of the build time.
-# The library stays header-only; a user's program may link the same target.
+# program that extracts instantiated it before, about half of its compile time.
+# The library stays header-only (this target is not installed).
 option(RELIEF_SEPARATE_EXTRACTION_CORE "Compile the extraction pipeline once for the tests, examples and benchmarks" ON)
 if(RELIEF_SEPARATE_EXTRACTION_CORE)
   add_library(CGAL_Relief_extraction_core STATIC src/Relief/extraction_core.cpp)

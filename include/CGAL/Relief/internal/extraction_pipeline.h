@@ -662,8 +662,8 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
 #if defined(CGAL_RELIEF_SEPARATE_EXTRACTION_CORE)
 // The pipeline with the default solver is instantiated once, in
 // src/Relief/extraction_core.cpp, which the program then links: every
-// translation unit that extracts compiled it otherwise (most of the build time
-// of the project's tests, examples and benchmarks).
+// translation unit that extracts compiled it otherwise (about half of the
+// compile time of each of the project's tests, examples and benchmarks).
 extern template Extraction_output extract_core<Default_solver>(const Mesh_arrays&, const Extraction_options&,
                                                                Default_solver&, const Progress&);
 #endif
