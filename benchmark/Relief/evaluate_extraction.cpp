@@ -27,6 +27,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -322,13 +323,37 @@ int main(int argc, char** argv)
   {
     std::printf("\n| real mesh (truth: z > 0.5%% of max) | vertices | IoU | base error / relief height | seconds | rounds | bar |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
-    for(const char* file : {"bumpy_plane.off", "dragon_relief_256.off"})
+    // the meshes, then the ModelRelief height maps (512 x 512 samples 100 / 511
+    // apart) triangulated at every second sample and at every sample
+    struct Real_input
+    {
+      std::string file;
+      std::size_t stride; // 0: a mesh file
+    };
+    const std::vector<Real_input> inputs = {{"bumpy_plane.off", 0},         {"dragon_relief_256.off", 0},
+                                            {"modelrelief_scallop.sfp", 2}, {"modelrelief_scallop.sfp", 1},
+                                            {"modelrelief_dragon.sfp", 1}};
+    for(const Real_input& in : inputs)
     {
       RS::Mesh mesh;
-      const std::string path = real_dir + "/" + file;
-      if(!CGAL::IO::read_polygon_mesh(path, mesh))
+      const std::string path = real_dir + "/" + in.file;
+      std::string name = in.file;
+      if(in.stride > 0)
       {
-        std::printf("| %s | unreadable | | | | | |\n", file);
+        name += in.stride == 1 ? " (every sample)" : " (every " + std::to_string(in.stride) + "nd sample)";
+        try
+        {
+          mesh = RS::height_map_mesh(path, 512, 512, 100. / 511., in.stride);
+        }
+        catch(const std::runtime_error& e)
+        {
+          std::printf("| %s | unreadable: %s | | | | | |\n", name.c_str(), e.what());
+          continue;
+        }
+      }
+      else if(!CGAL::IO::read_polygon_mesh(path, mesh))
+      {
+        std::printf("| %s | unreadable | | | | | |\n", name.c_str());
         continue;
       }
       double zmax = 0.;
@@ -343,7 +368,7 @@ int main(int argc, char** argv)
         plane.point(v) = RS::Point(p.x(), p.y(), 0.);
       }
       auto r = CGAL::Relief::extract_relief(mesh, RP::refinement_iterations(rounds));
-      Row row{file, 0., 1., r.times.total(), mesh.number_of_vertices(), r.refinement_rounds, r.success};
+      Row row{name, 0., 1., r.times.total(), mesh.number_of_vertices(), r.refinement_rounds, r.success};
       if(r.success)
       {
         row.iou = RS::label_iou(r.is_relief, truth);

@@ -15,3 +15,15 @@ for mesh in bumpy_plane.off dragon_relief_256.off pizza.obj mountain.obj bumpy-c
     echo "$mesh: extraction failed (exit $?), nothing to render"
   fi
 done
+# the ModelRelief height maps (512 x 512 samples, 100 / 511 apart), at every
+# second sample; the dragon's is dragon_relief_256.off above
+for map in modelrelief_scallop.sfp; do
+  name=${map%.*}_256
+  if "$build/examples/Relief/relief_generate" --height-map "$data/$map" --samples 512 512 --spacing 0.195694716 \
+      --stride 2 -o "$out/$name.off" >/dev/null &&
+     "$build/examples/Relief/relief" extract "$out/$name.off" -o "$out/$name.ply" --report "$out/$name.json" --quiet; then
+    /usr/bin/python3 "$here/render_relief.py" "$out/$name.ply" "$out/${name}_labels.png" --title "$map (every 2nd sample)"
+  else
+    echo "$map: extraction failed (exit $?), nothing to render"
+  fi
+done

@@ -9,11 +9,17 @@
 //                   [--texture FRACTION] [--random-texture] [--noise FRACTION]
 //                   -o OUT.off [--truth-heights H.txt] [--truth-labels L.txt] [--truth-base B.off]
 //                   [--truth-components C.txt]
+//   relief_generate --height-map FILE --samples COLUMNS ROWS [--spacing S] [--stride K] -o OUT.off
+//
+// The second form triangulates a height map of raw little-endian 32-bit floats
+// (the ModelRelief `.sfp` files of the shared real data: 512 x 512, spacing
+// 100 / 511), keeping every K-th sample.
 
 #include "synthetic/synthetic_relief.h"
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -25,7 +31,9 @@ namespace RS = Relief_synthetic;
 int main(int argc, char** argv)
 {
   RS::Case c;
-  std::string out, truth_heights, truth_labels, truth_base, truth_components;
+  std::string out, truth_heights, truth_labels, truth_base, truth_components, height_map;
+  long columns = 0, rows = 0, stride = 1;
+  double spacing = 1.;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -89,12 +97,24 @@ int main(int argc, char** argv)
       truth_labels = argv[++i];
     else if(a == "--truth-base" && has_value)
       truth_base = argv[++i];
+    else if(a == "--height-map" && has_value)
+      height_map = argv[++i];
+    else if(a == "--samples" && i + 2 < argc)
+    {
+      columns = std::atol(argv[++i]);
+      rows = std::atol(argv[++i]);
+    }
+    else if(a == "--spacing" && has_value)
+      spacing = std::atof(argv[++i]);
+    else if(a == "--stride" && has_value)
+      stride = std::atol(argv[++i]);
     else
     {
       std::cerr << "usage: relief_generate [--base plane|cylinder|sphere|saddle|waves|closed_sphere] "
                    "[--shape disc|ring|strokes|domes|several|edge|none] [--lowered] [--regular] [--resolution N] "
                    "[--seed S] [--texture FRACTION] [--random-texture] [--noise FRACTION] -o OUT.off "
-                   "[--truth-heights H.txt] [--truth-labels L.txt] [--truth-base B.off] [--truth-components C.txt]\n";
+                   "[--truth-heights H.txt] [--truth-labels L.txt] [--truth-base B.off] [--truth-components C.txt]\n"
+                   "       relief_generate --height-map FILE --samples COLUMNS ROWS [--spacing S] [--stride K] -o OUT.off\n";
       return 1;
     }
   }
@@ -102,6 +122,31 @@ int main(int argc, char** argv)
   {
     std::cerr << "relief_generate: -o OUT.off is required\n";
     return 1;
+  }
+  if(!height_map.empty())
+  {
+    if(columns <= 0 || rows <= 0 || stride <= 0 || !(spacing > 0. && std::isfinite(spacing)))
+    {
+      std::cerr << "relief_generate: --height-map needs --samples COLUMNS ROWS > 0, a --spacing > 0 and a --stride > 0\n";
+      return 1;
+    }
+    RS::Mesh mesh;
+    try
+    {
+      mesh = RS::height_map_mesh(height_map, std::size_t(columns), std::size_t(rows), spacing, std::size_t(stride));
+    }
+    catch(const std::runtime_error& e)
+    {
+      std::cerr << "relief_generate: " << e.what() << "\n";
+      return 1;
+    }
+    if(!CGAL::IO::write_polygon_mesh(out, mesh, CGAL::parameters::stream_precision(17)))
+    {
+      std::cerr << "relief_generate: cannot write '" << out << "'\n";
+      return 4;
+    }
+    std::cout << height_map << ": " << mesh.number_of_vertices() << " vertices, written to " << out << "\n";
+    return 0;
   }
   if(!(c.texture >= 0. && c.texture <= 1.) || !(c.noise >= 0. && c.noise <= 1.))
   {

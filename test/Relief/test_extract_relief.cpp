@@ -19,8 +19,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -522,6 +525,58 @@ INSTANTIATE_TEST_SUITE_P(SharedData, Real_mesh, testing::Values("bumpy_plane.off
                          [](const testing::TestParamInfo<std::string>& i) {
                            return i.param.substr(0, i.param.find('.'));
                          });
+
+TEST(ScanInput, WideSmoothReliefOnACoherentSurface)
+{
+  // The scallop height map at every second sample: over half of the surface is
+  // reliable as it is, so the detail scale is not searched at first, but the
+  // relief's gentle slopes are reliable too, pin the base inside it, and
+  // nothing stands out. The search is then run and finds it.
+  const std::string path = real_data_dir() + "/modelrelief_scallop.sfp";
+  if(!std::filesystem::exists(path))
+    GTEST_SKIP() << "real data not found at " << path << " (set RELIEF_REAL_DATA to the folder of shared/data/real)";
+  const Mesh mesh = RS::height_map_mesh(path, 512, 512, 100. / 511., 2);
+  ASSERT_EQ(mesh.number_of_vertices(), 256u * 256u);
+  double zmax = 0.;
+  for(V v : mesh.vertices())
+    zmax = std::max(zmax, mesh.point(v).z());
+  std::vector<int> truth;
+  Mesh plane = mesh;
+  for(V v : mesh.vertices())
+  {
+    truth.push_back(mesh.point(v).z() > 0.005 * zmax ? 1 : 0);
+    plane.point(v) = RS::Point(mesh.point(v).x(), mesh.point(v).y(), 0.);
+  }
+  const auto r = CGAL::Relief::extract_relief(mesh);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_GT(r.detail_scale, 0.);
+  ASSERT_EQ(r.components.size(), 1u);
+  EXPECT_GE(RS::label_iou(r.is_relief, truth), 0.97);
+  EXPECT_LE(RS::base_rms_error(plane, r.base_points, truth), 0.03 * zmax);
+}
+
+TEST(HeightMap, RefusesAFileOfAnotherSize)
+{
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "relief_test_height_map.sfp";
+  {
+    // little-endian, whatever the machine
+    std::ofstream out(file, std::ios::binary);
+    for(float value : {0.f, 1.f, 2.f, 3.f, 4.f, 5.f})
+    {
+      std::uint32_t bits;
+      std::memcpy(&bits, &value, sizeof bits);
+      for(int k = 0; k < 4; ++k)
+        out.put(char((bits >> (8 * k)) & 0xffu));
+    }
+  }
+  EXPECT_THROW(RS::height_map_mesh(file.string(), 3, 3, 1.), std::runtime_error);
+  const Mesh m = RS::height_map_mesh(file.string(), 3, 2, 0.5);
+  EXPECT_EQ(m.number_of_vertices(), 6u);
+  EXPECT_EQ(m.number_of_faces(), 4u);
+  EXPECT_EQ(m.point(V(5)), RS::Point(1., 0.5, 5.));
+  EXPECT_THROW(RS::height_map_mesh(file.string(), 3, 2, 0.5, 2), std::runtime_error);
+  std::filesystem::remove(file);
+}
 
 namespace {
 

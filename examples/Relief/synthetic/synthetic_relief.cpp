@@ -9,6 +9,11 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
 namespace Relief_synthetic {
 
 namespace detail {
@@ -405,6 +410,50 @@ Ground_truth generate(const Case& c)
   }
   g.number_of_components = detail::number_of_components(c.shape);
   return g;
+}
+
+Mesh height_map_mesh(const std::string& path, std::size_t columns, std::size_t rows, double spacing,
+                     std::size_t stride)
+{
+  if(stride == 0 || columns < 2 * stride || rows < 2 * stride)
+    throw std::runtime_error("a height map of " + std::to_string(columns) + " x " + std::to_string(rows) +
+                             " samples has no cell at stride " + std::to_string(stride));
+  std::ifstream in(path, std::ios::binary);
+  if(!in)
+    throw std::runtime_error("cannot open " + path);
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if(bytes.size() != 4 * columns * rows)
+    throw std::runtime_error(path + " holds " + std::to_string(bytes.size()) + " bytes, not the " +
+                             std::to_string(4 * columns * rows) + " of " + std::to_string(columns) + " x " +
+                             std::to_string(rows) + " 32-bit samples");
+  // assembled byte by byte: the file is little-endian whatever the machine
+  const auto sample = [&](std::size_t r, std::size_t c) {
+    const unsigned char* b = &bytes[4 * (r * columns + c)];
+    const std::uint32_t bits = std::uint32_t(b[0]) | (std::uint32_t(b[1]) << 8) | (std::uint32_t(b[2]) << 16) |
+                               (std::uint32_t(b[3]) << 24);
+    float value;
+    std::memcpy(&value, &bits, sizeof value);
+    if(!std::isfinite(value))
+      throw std::runtime_error(path + ": sample (" + std::to_string(r) + ", " + std::to_string(c) + ") is not finite");
+    return double(value);
+  };
+  const std::size_t nc = (columns - 1) / stride + 1, nr = (rows - 1) / stride + 1;
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> grid;
+  grid.reserve(nc * nr);
+  for(std::size_t r = 0; r < nr; ++r)
+    for(std::size_t c = 0; c < nc; ++c)
+      grid.push_back(mesh.add_vertex(
+        Point(double(c * stride) * spacing, double(r * stride) * spacing, sample(r * stride, c * stride))));
+  for(std::size_t r = 0; r + 1 < nr; ++r)
+    for(std::size_t c = 0; c + 1 < nc; ++c)
+    {
+      const auto a = grid[r * nc + c], b = grid[r * nc + c + 1], d = grid[(r + 1) * nc + c + 1],
+                 e = grid[(r + 1) * nc + c];
+      mesh.add_face(a, b, d);
+      mesh.add_face(a, d, e);
+    }
+  return mesh;
 }
 
 } // namespace Relief_synthetic

@@ -140,6 +140,16 @@ struct Ground_truth
 /// half a minute to compile.)
 Ground_truth generate(const Case& c);
 
+/// A height map stored as raw little-endian 32-bit floats, row after row, with
+/// no header (the `.sfp` files of ModelRelief): `columns` x `rows` samples, row 0
+/// at y = 0. Every `stride`-th sample in both directions becomes a vertex of a
+/// regular grid, sample (r, c) at (c * spacing, r * spacing, value), each cell
+/// cut along the same diagonal. Throws std::runtime_error when the file cannot
+/// be read, has another size, holds a non-finite sample, or the stride leaves
+/// fewer than 2 x 2 samples.
+Mesh height_map_mesh(const std::string& path, std::size_t columns, std::size_t rows, double spacing,
+                     std::size_t stride = 1);
+
 } // namespace Relief_synthetic
 
 #endif // CGAL_RELIEF_SYNTHETIC_RELIEF_H

@@ -676,6 +676,8 @@ struct Extraction_options
   int refinement_iterations = 12;
   int orientation = AUTOMATIC_ORIENTATION;
   double height_threshold = std::numeric_limits<double>::quiet_NaN();
+  // search the detail scale even where half of the surface is reliable as it is
+  bool search_detail_on_coherent_surface = false;
 };
 
 struct Stage_times
@@ -716,6 +718,7 @@ struct Extraction_output
   double detail_scale = 0.;         // wavelength of the detail removed before the base was sought; 0: none
   double smoothing_scale = 0.;      // cut-off of eq. (1) that gave this result
   bool anchored_on_reliable = false; // a closed part was anchored on its background patch
+  bool coherent_surface = false;     // half of it reliable as it is: the detail scale was not searched
   std::vector<int> components;      // 1, 2, ... per separate relief (largest first), 0 background
   int number_of_components = 0;
   std::vector<Component_summary> component_summaries; // one per component, in id order

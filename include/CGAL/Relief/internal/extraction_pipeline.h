@@ -129,8 +129,10 @@ Solve_status cached_smoothed_normals(const Mesh_arrays& low, double scale, doubl
 /// low-pass as the data allow (and none when no scale gives back a tenth of
 /// the surface or ten times the set of the surface as it is); when the surface
 /// as it is already keeps half of its vertices reliable, nothing is removed and
-/// no other scale is tried. The extraction may then keep the next finer
-/// candidate instead (try_finer_detail_scale()).
+/// no other scale is tried (`coherent` is then set), unless
+/// `opt.search_detail_on_coherent_surface` asks for the search: extract_core()
+/// does when that surface showed no relief. The extraction may then keep the
+/// next finer candidate instead (try_finer_detail_scale()).
 /// `filtered` receives the positions at that scale; `cache` keeps what was
 /// computed for every candidate, for this call and the next ones.
 ///
@@ -142,8 +144,9 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
                                  const std::vector<Vec3>& input_smoothed_normals, const Sparse& bilaplacian,
                                  Solver& solver, double& scale, std::vector<Vec3>& filtered,
                                  std::vector<Vec3>& smoothed_normals,
-                                 Detail_cache& cache)
+                                 Detail_cache& cache, bool& coherent)
 {
+  coherent = false;
   const double h = m.mean_edge_length;
   const double largest = 0.25 * smoothing_scale;
   const std::size_t active = m.number_of_used_vertices();
@@ -173,8 +176,11 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
     scales.push_back(candidate);
     kept.push_back(std::count(eroded.begin(), eroded.end(), 1));
     // coherent background over most of the surface as it is: no detail to remove
-    if(candidate == 0. && 2 * kept.back() >= std::ptrdiff_t(active))
+    if(candidate == 0. && 2 * kept.back() >= std::ptrdiff_t(active) && !opt.search_detail_on_coherent_surface)
+    {
+      coherent = true;
       break;
+    }
   }
   const std::ptrdiff_t best = *std::max_element(kept.begin(), kept.end());
   std::size_t k = 0;
@@ -329,7 +335,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     {
       const std::vector<Vec3> input_smoothed = smoothed_normals;
       out.status = choose_detail_scale(input, opt, smoothing_scale, input_smoothed, bilaplacian, solver,
-                                       out.detail_scale, filtered, smoothed_normals, cache);
+                                       out.detail_scale, filtered, smoothed_normals, cache, out.coherent_surface);
       // what the finer detail scale's run needs, or the next run's search
       cache.keep_only(finer_detail_scale(input.mean_edge_length, out.detail_scale));
     }
@@ -638,15 +644,36 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
       extract_at_scale(input, opt, scale, bilaplacian, solver, progress, cache);
     spent += out.times;
     // isolated vertices count as reliable, and are not used
-    const auto every_used_vertex_reliable = [&] {
+    const auto used_reliable = [&] {
       std::size_t reliable = 0;
       for(std::size_t i = 0; i < out.reliable.size(); ++i)
         reliable += out.reliable[i] && input.valence(i) > 0;
-      return reliable >= used;
+      return reliable;
     };
+    // Half of the surface reliable as it is skips the detail scale's search.
+    // A wide smooth relief can keep that many: the scallop height map at
+    // 65,536 vertices keeps 51%, among them 11% of its relief, whose gentle
+    // slopes pin tilted normals; the first base is then off by as much as the
+    // relief is high and nothing stands out. The search is run after all, and
+    // its run kept if it finds a relief (the scallop's, at 12 h); not where 19
+    // vertices in 20 are reliable, the base then being the input nearly
+    // everywhere (the synthetic surfaces without relief keep 98 to 100%, those
+    // with one at most 88%).
+    if(opt.detail_scale < 0. && out.status.success && out.coherent_surface &&
+       out.segmentation.number_of_relief == 0 && !out.segmentation.user_threshold && 20 * used_reliable() < 19 * used)
+    {
+      if(progress)
+        progress("no relief on the surface as it is: measuring fine detail");
+      Extraction_options searching = opt;
+      searching.search_detail_on_coherent_surface = true;
+      Extraction_output other = extract_at_scale(input, searching, scale, bilaplacian, solver, progress, cache);
+      spent += other.times;
+      if(other.status.success && other.segmentation.number_of_relief > 0)
+        out = std::move(other);
+    }
     const double lower = scale / std::sqrt(2.);
     if(!may_lower || !out.status.success || !out.anchored_on_reliable ||
-       out.segmentation.number_of_relief > 0 || lower < lowest_scale || every_used_vertex_reliable())
+       out.segmentation.number_of_relief > 0 || lower < lowest_scale || used_reliable() >= used)
     {
       if(opt.detail_scale < 0.)
         try_finer_detail_scale(input, opt, scale, bilaplacian, solver, progress, cache, out, spent);
