@@ -531,7 +531,7 @@ TEST(ScanInput, WideSmoothReliefOnACoherentSurface)
   // The scallop height map at every second sample: over half of the surface is
   // reliable as it is, so the detail scale is not searched at first, but the
   // relief's gentle slopes are reliable too, pin the base inside it, and
-  // nothing stands out. The search is then run and finds it.
+  // nothing stands out. The surface low-passed is then tried and shows it.
   const std::string path = real_data_dir() + "/modelrelief_scallop.sfp";
   if(!std::filesystem::exists(path))
     GTEST_SKIP() << "real data not found at " << path << " (set RELIEF_REAL_DATA to the folder of shared/data/real)";

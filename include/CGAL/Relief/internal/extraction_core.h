@@ -676,8 +676,6 @@ struct Extraction_options
   int refinement_iterations = 12;
   int orientation = AUTOMATIC_ORIENTATION;
   double height_threshold = std::numeric_limits<double>::quiet_NaN();
-  // search the detail scale even where half of the surface is reliable as it is
-  bool search_detail_on_coherent_surface = false;
 };
 
 struct Stage_times

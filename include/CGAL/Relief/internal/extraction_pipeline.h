@@ -79,6 +79,17 @@ inline double finer_detail_scale(double h, double scale)
   return finer;
 }
 
+/// The widest candidate that the smoothing at `smoothing_scale` leaves room
+/// for (a quarter of it), 0 when there is none.
+inline double widest_detail_scale(double h, double smoothing_scale)
+{
+  double widest = 0.;
+  for(double candidate : detail_scale_candidates(h))
+    if(candidate <= 0.25 * smoothing_scale)
+      widest = candidate;
+  return widest;
+}
+
 /// `points` receives the positions of `m` low-passed at `scale`, from `cache`
 /// when it has them (which then keeps them).
 template <typename Solver>
@@ -129,10 +140,9 @@ Solve_status cached_smoothed_normals(const Mesh_arrays& low, double scale, doubl
 /// low-pass as the data allow (and none when no scale gives back a tenth of
 /// the surface or ten times the set of the surface as it is); when the surface
 /// as it is already keeps half of its vertices reliable, nothing is removed and
-/// no other scale is tried (`coherent` is then set), unless
-/// `opt.search_detail_on_coherent_surface` asks for the search: extract_core()
-/// does when that surface showed no relief. The extraction may then keep the
-/// next finer candidate instead (try_finer_detail_scale()).
+/// no other scale is tried (`coherent` is then set; extract_core() runs the
+/// widest candidate if that surface shows no relief). The extraction may then
+/// keep the next finer candidate instead (try_finer_detail_scale()).
 /// `filtered` receives the positions at that scale; `cache` keeps what was
 /// computed for every candidate, for this call and the next ones.
 ///
@@ -148,7 +158,7 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
 {
   coherent = false;
   const double h = m.mean_edge_length;
-  const double largest = 0.25 * smoothing_scale;
+  const double largest = widest_detail_scale(h, smoothing_scale);
   const std::size_t active = m.number_of_used_vertices();
   Solve_status status;
   std::vector<double> scales;
@@ -176,7 +186,7 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
     scales.push_back(candidate);
     kept.push_back(std::count(eroded.begin(), eroded.end(), 1));
     // coherent background over most of the surface as it is: no detail to remove
-    if(candidate == 0. && 2 * kept.back() >= std::ptrdiff_t(active) && !opt.search_detail_on_coherent_surface)
+    if(candidate == 0. && 2 * kept.back() >= std::ptrdiff_t(active))
     {
       coherent = true;
       break;
@@ -654,19 +664,21 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     // A wide smooth relief can keep that many: the scallop height map at
     // 65,536 vertices keeps 51%, among them 11% of its relief, whose gentle
     // slopes pin tilted normals; the first base is then off by as much as the
-    // relief is high and nothing stands out. The search is run after all, and
-    // its run kept if it finds a relief (the scallop's, at 12 h); not where 19
-    // vertices in 20 are reliable, the base then being the input nearly
-    // everywhere (the synthetic surfaces without relief keep 98 to 100%, those
-    // with one at most 88%).
+    // relief is high and nothing stands out. The surface low-passed at the
+    // widest detail scale is then tried, and kept if it shows a relief; the
+    // search's rule (the least low-pass that keeps 90% of the largest reliable
+    // set) would keep the surface as it is, whose set is that large (the
+    // scallop at 262,144 vertices: 95%). Not where 19 vertices in 20 are
+    // reliable, the base then being the input nearly everywhere (the synthetic
+    // surfaces without relief keep 98 to 100%, those with one at most 88%).
     if(opt.detail_scale < 0. && out.status.success && out.coherent_surface &&
        out.segmentation.number_of_relief == 0 && !out.segmentation.user_threshold && 20 * used_reliable() < 19 * used)
     {
       if(progress)
-        progress("no relief on the surface as it is: measuring fine detail");
-      Extraction_options searching = opt;
-      searching.search_detail_on_coherent_surface = true;
-      Extraction_output other = extract_at_scale(input, searching, scale, bilaplacian, solver, progress, cache);
+        progress("no relief on the surface as it is: trying it low-passed");
+      Extraction_options widest = opt;
+      widest.detail_scale = widest_detail_scale(input.mean_edge_length, scale);
+      Extraction_output other = extract_at_scale(input, widest, scale, bilaplacian, solver, progress, cache);
       spent += other.times;
       if(other.status.success && other.segmentation.number_of_relief > 0)
         out = std::move(other);
