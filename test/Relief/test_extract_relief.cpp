@@ -93,6 +93,25 @@ std::string read_real_mesh(const std::string& name, Mesh& mesh)
   return std::string();
 }
 
+// The truth of a height field over the plane z = 0: relief above 0.5% of the
+// largest height, the base that plane.
+struct Flat_base_truth
+{
+  explicit Flat_base_truth(const Mesh& mesh) : plane(mesh)
+  {
+    for(V v : mesh.vertices())
+      zmax = std::max(zmax, mesh.point(v).z());
+    for(V v : mesh.vertices())
+    {
+      truth.push_back(mesh.point(v).z() > 0.005 * zmax ? 1 : 0);
+      plane.point(v) = RS::Point(mesh.point(v).x(), mesh.point(v).y(), 0.);
+    }
+  }
+  double zmax = 0.;
+  std::vector<int> truth;
+  Mesh plane;
+};
+
 } // namespace
 
 class Synthetic_suite : public testing::TestWithParam<Suite_case>
@@ -504,21 +523,12 @@ TEST_P(Real_mesh, HeightFieldWithFlatBase)
   Mesh mesh;
   if(const std::string skip = read_real_mesh(GetParam(), mesh); !skip.empty())
     GTEST_SKIP() << skip;
-  double zmax = 0.;
-  for(V v : mesh.vertices())
-    zmax = std::max(zmax, mesh.point(v).z());
-  std::vector<int> truth;
-  Mesh plane = mesh;
-  for(V v : mesh.vertices())
-  {
-    truth.push_back(mesh.point(v).z() > 0.005 * zmax ? 1 : 0);
-    plane.point(v) = RS::Point(mesh.point(v).x(), mesh.point(v).y(), 0.);
-  }
+  const Flat_base_truth t(mesh);
   const auto r = CGAL::Relief::extract_relief(mesh);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.orientation, CGAL::Relief::Relief_orientation::raised);
-  EXPECT_GE(RS::label_iou(r.is_relief, truth), 0.97);
-  EXPECT_LE(RS::base_rms_error(plane, r.base_points, truth), 0.03 * zmax);
+  EXPECT_GE(RS::label_iou(r.is_relief, t.truth), 0.97);
+  EXPECT_LE(RS::base_rms_error(t.plane, r.base_points, t.truth), 0.03 * t.zmax);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, Real_mesh, testing::Values("bumpy_plane.off", "dragon_relief_256.off"),
@@ -537,22 +547,13 @@ TEST(ScanInput, WideSmoothReliefOnACoherentSurface)
     GTEST_SKIP() << "real data not found at " << path << " (set RELIEF_REAL_DATA to the folder of shared/data/real)";
   const Mesh mesh = RS::height_map_mesh(path, 512, 512, 100. / 511., 2);
   ASSERT_EQ(mesh.number_of_vertices(), 256u * 256u);
-  double zmax = 0.;
-  for(V v : mesh.vertices())
-    zmax = std::max(zmax, mesh.point(v).z());
-  std::vector<int> truth;
-  Mesh plane = mesh;
-  for(V v : mesh.vertices())
-  {
-    truth.push_back(mesh.point(v).z() > 0.005 * zmax ? 1 : 0);
-    plane.point(v) = RS::Point(mesh.point(v).x(), mesh.point(v).y(), 0.);
-  }
+  const Flat_base_truth t(mesh);
   const auto r = CGAL::Relief::extract_relief(mesh);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_GT(r.detail_scale, 0.);
   ASSERT_EQ(r.components.size(), 1u);
-  EXPECT_GE(RS::label_iou(r.is_relief, truth), 0.97);
-  EXPECT_LE(RS::base_rms_error(plane, r.base_points, truth), 0.03 * zmax);
+  EXPECT_GE(RS::label_iou(r.is_relief, t.truth), 0.97);
+  EXPECT_LE(RS::base_rms_error(t.plane, r.base_points, t.truth), 0.03 * t.zmax);
 }
 
 TEST(HeightMap, RefusesAFileOfAnotherSize)
