@@ -671,13 +671,14 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     // scallop at 262,144 vertices: 95%). Not where 19 vertices in 20 are
     // reliable, the base then being the input nearly everywhere (the synthetic
     // surfaces without relief keep 98 to 100%, those with one at most 88%).
-    if(opt.detail_scale < 0. && out.status.success && out.coherent_surface &&
+    const double widest_scale = widest_detail_scale(input.mean_edge_length, scale);
+    if(opt.detail_scale < 0. && widest_scale > 0. && out.status.success && out.coherent_surface &&
        out.segmentation.number_of_relief == 0 && !out.segmentation.user_threshold && 20 * used_reliable() < 19 * used)
     {
       if(progress)
         progress("no relief on the surface as it is: trying it low-passed");
       Extraction_options widest = opt;
-      widest.detail_scale = widest_detail_scale(input.mean_edge_length, scale);
+      widest.detail_scale = widest_scale;
       Extraction_output other = extract_at_scale(input, widest, scale, bilaplacian, solver, progress, cache);
       spent += other.times;
       if(other.status.success && other.segmentation.number_of_relief > 0)
