@@ -356,23 +356,13 @@ int main(int argc, char** argv)
         std::printf("| %s | unreadable | | | | | |\n", name.c_str());
         continue;
       }
-      double zmax = 0.;
-      for(auto v : vertices(mesh))
-        zmax = std::max(zmax, mesh.point(v).z());
-      std::vector<int> truth;
-      RS::Mesh plane = mesh;
-      for(auto v : vertices(mesh))
-      {
-        truth.push_back(mesh.point(v).z() > 0.005 * zmax ? 1 : 0);
-        const auto& p = mesh.point(v);
-        plane.point(v) = RS::Point(p.x(), p.y(), 0.);
-      }
+      const RS::Flat_base_truth<RS::Mesh> t(mesh);
       auto r = CGAL::Relief::extract_relief(mesh, RP::refinement_iterations(rounds));
       Row row{name, 0., 1., r.times.total(), mesh.number_of_vertices(), r.refinement_rounds, r.success};
       if(r.success)
       {
-        row.iou = RS::label_iou(r.is_relief, truth);
-        row.base_error = RS::base_rms_error(plane, r.base_points, truth) / zmax;
+        row.iou = RS::label_iou(r.is_relief, t.truth);
+        row.base_error = RS::base_rms_error(t.plane, r.base_points, t.truth) / t.zmax;
       }
       print(row, 0.97, 0.03);
       failures += !(row.ok && row.iou >= 0.97 && row.base_error <= 0.03);

@@ -81,36 +81,29 @@ std::string real_data_dir()
   return RELIEF_DEFAULT_REAL_DATA;
 }
 
+// The path of a file of the shared real data, and in `skip` why the test is
+// skipped (the file is absent), or nothing.
+std::string real_data_path(const std::string& name, std::string& skip)
+{
+  const std::string path = real_data_dir() + "/" + name;
+  skip = std::filesystem::exists(path)
+           ? std::string()
+           : "real data not found at " + path + " (set RELIEF_REAL_DATA to the folder of shared/data/real)";
+  return path;
+}
+
 // Reads a mesh of the shared real data. An empty string, or why the test is
 // skipped: the data are absent.
 std::string read_real_mesh(const std::string& name, Mesh& mesh)
 {
-  const std::string path = real_data_dir() + "/" + name;
-  if(!std::filesystem::exists(path))
-    return "real data not found at " + path + " (set RELIEF_REAL_DATA to the folder of shared/data/real)";
+  std::string skip;
+  const std::string path = real_data_path(name, skip);
+  if(!skip.empty())
+    return skip;
   if(!CGAL::IO::read_polygon_mesh(path, mesh))
     ADD_FAILURE() << "cannot read " << path;
   return std::string();
 }
-
-// The truth of a height field over the plane z = 0: relief above 0.5% of the
-// largest height, the base that plane.
-struct Flat_base_truth
-{
-  explicit Flat_base_truth(const Mesh& mesh) : plane(mesh)
-  {
-    for(V v : mesh.vertices())
-      zmax = std::max(zmax, mesh.point(v).z());
-    for(V v : mesh.vertices())
-    {
-      truth.push_back(mesh.point(v).z() > 0.005 * zmax ? 1 : 0);
-      plane.point(v) = RS::Point(mesh.point(v).x(), mesh.point(v).y(), 0.);
-    }
-  }
-  double zmax = 0.;
-  std::vector<int> truth;
-  Mesh plane;
-};
 
 } // namespace
 
@@ -523,7 +516,7 @@ TEST_P(Real_mesh, HeightFieldWithFlatBase)
   Mesh mesh;
   if(const std::string skip = read_real_mesh(GetParam(), mesh); !skip.empty())
     GTEST_SKIP() << skip;
-  const Flat_base_truth t(mesh);
+  const RS::Flat_base_truth<Mesh> t(mesh);
   const auto r = CGAL::Relief::extract_relief(mesh);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.orientation, CGAL::Relief::Relief_orientation::raised);
@@ -542,12 +535,13 @@ TEST(ScanInput, WideSmoothReliefOnACoherentSurface)
   // reliable as it is, so the detail scale is not searched at first, but the
   // relief's gentle slopes are reliable too, pin the base inside it, and
   // nothing stands out. The surface low-passed is then tried and shows it.
-  const std::string path = real_data_dir() + "/modelrelief_scallop.sfp";
-  if(!std::filesystem::exists(path))
-    GTEST_SKIP() << "real data not found at " << path << " (set RELIEF_REAL_DATA to the folder of shared/data/real)";
+  std::string skip;
+  const std::string path = real_data_path("modelrelief_scallop.sfp", skip);
+  if(!skip.empty())
+    GTEST_SKIP() << skip;
   const Mesh mesh = RS::height_map_mesh(path, 512, 512, 100. / 511., 2);
   ASSERT_EQ(mesh.number_of_vertices(), 256u * 256u);
-  const Flat_base_truth t(mesh);
+  const RS::Flat_base_truth<Mesh> t(mesh);
   const auto r = CGAL::Relief::extract_relief(mesh);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_GT(r.detail_scale, 0.);

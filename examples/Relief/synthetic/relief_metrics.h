@@ -101,6 +101,28 @@ double mean_edge_length(const Mesh& m)
   return count == 0 ? 0. : total / double(count);
 }
 
+/// The truth of a height field over the plane z = 0 (the real height fields,
+/// whose background is exactly 0): relief above 0.5% of the largest height, the
+/// base that plane, with the mesh's connectivity. `Mesh`: a `CGAL::Surface_mesh`.
+template <typename Mesh>
+struct Flat_base_truth
+{
+  explicit Flat_base_truth(const Mesh& mesh) : plane(mesh)
+  {
+    using Point = typename Mesh::Point;
+    for(auto v : mesh.vertices())
+      zmax = std::max(zmax, mesh.point(v).z());
+    for(auto v : mesh.vertices())
+    {
+      truth.push_back(mesh.point(v).z() > 0.005 * zmax ? 1 : 0);
+      plane.point(v) = Point(mesh.point(v).x(), mesh.point(v).y(), 0.);
+    }
+  }
+  double zmax = 0.;
+  std::vector<int> truth;
+  Mesh plane;
+};
+
 } // namespace Relief_synthetic
 
 #endif // CGAL_RELIEF_RELIEF_METRICS_H
