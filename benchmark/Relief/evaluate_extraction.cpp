@@ -200,10 +200,10 @@ static bool run_scan_case(const Scan_case& k, int rounds, double& iou_sum, int& 
   else
     pass = pass && iou >= k.iou_bar && base_error <= k.base_bar;
   const std::string label = k.c.label() + (k.instance > 0 ? " #" + std::to_string(k.instance) : std::string());
-  std::printf("| %-52s | %6zu | %6.4f | %6.2f%% | %d/%d | %d | %4.1f | %-4s | %5.2f | %s |\n", label.c_str(),
+  std::printf("| %-52s | %6zu | %6.4f | %6.2f%% | %d/%d | %d | %4.1f | %-4s | %5.2f | %2d | %s |\n", label.c_str(),
               g.mesh.number_of_vertices(), iou, 100. * base_error, cm.found, g.number_of_components, cm.spurious,
               r.detail_scale / RS::mean_edge_length(g.mesh), r.confidence == CGAL::Relief::Extraction_confidence::low ? "low" : "high",
-              r.times.total(), pass ? "pass" : "FAIL");
+              r.times.total(), r.refinement_rounds, pass ? "pass" : "FAIL");
   std::fflush(stdout);
   if(k.c.shape != RS::Shape::none && k.c.shape != RS::Shape::edge)
   {
@@ -220,7 +220,7 @@ static bool run_scan_case(const Scan_case& k, int rounds, double& iou_sum, int& 
 
 int main(int argc, char** argv)
 {
-  int resolution = 150, seeds = 1;
+  int resolution = 150, seeds = 1, rounds = 12; // the library's default round cap
   std::string real_dir, filter, suite = "foundation";
   bool paper = false;
   for(int i = 1; i < argc; ++i)
@@ -235,12 +235,14 @@ int main(int argc, char** argv)
       filter = argv[++i];
     else if(!std::strcmp(argv[i], "--seeds") && i + 1 < argc)
       seeds = std::max(1, std::atoi(argv[++i]));
+    else if(!std::strcmp(argv[i], "--rounds") && i + 1 < argc)
+      rounds = std::atoi(argv[++i]);
     else if(!std::strcmp(argv[i], "--paper"))
       paper = true;
     else
     {
       std::fprintf(stderr, "usage: %s [--suite foundation|scan|all] [--resolution N] [--real DIR] [--paper] [--filter TEXT] "
-                           "[--seeds N]\n", argv[0]);
+                           "[--seeds N] [--rounds N]\n", argv[0]);
       return 1;
     }
   }
@@ -249,12 +251,13 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "--suite takes foundation, scan or all\n");
     return 1;
   }
-  const int rounds = paper ? 0 : 12;
+  if(paper)
+    rounds = 0;
   int failures = 0;
   if(suite != "foundation")
   {
-    std::printf("| scan case | vertices | IoU | base error | reliefs found | spurious | detail / h | confidence | s | bar |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| scan case | vertices | IoU | base error | reliefs found | spurious | detail / h | confidence | s | rounds | bar |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
     double iou_sum = 0.;
     int count = 0, total = 0, scan_failures = 0;
     std::vector<Category> categories;

@@ -532,9 +532,11 @@ INSTANTIATE_TEST_SUITE_P(SharedData, Real_mesh, testing::Values("bumpy_plane.off
 TEST(ScanInput, WideSmoothReliefOnACoherentSurface)
 {
   // The scallop height map at every second sample: over half of the surface is
-  // reliable as it is, so the detail scale is not searched at first, but the
-  // relief's gentle slopes are reliable too, pin the base inside it, and
-  // nothing stands out. The surface low-passed is then tried and shows it.
+  // reliable as it is, so the detail scale is not searched at first. Eroded by
+  // the default rings (4 here) the reliable set leaves the relief's gentle
+  // slopes free and the relief stands out at once. Eroded by 2, as the
+  // foundation suite's meshes are, the slopes pin the base inside the relief
+  // and nothing stands out: the surface low-passed is then tried and shows it.
   std::string skip;
   const std::string path = real_data_path("modelrelief_scallop.sfp", skip);
   if(!skip.empty())
@@ -542,12 +544,18 @@ TEST(ScanInput, WideSmoothReliefOnACoherentSurface)
   const Mesh mesh = RS::height_map_mesh(path, 512, 512, 100. / 511., 2);
   ASSERT_EQ(mesh.number_of_vertices(), 256u * 256u);
   const RS::Flat_base_truth<Mesh> t(mesh);
-  const auto r = CGAL::Relief::extract_relief(mesh);
-  ASSERT_TRUE(r.success) << r.message;
-  EXPECT_GT(r.detail_scale, 0.);
-  ASSERT_EQ(r.components.size(), 1u);
-  EXPECT_GE(RS::label_iou(r.is_relief, t.truth), 0.97);
-  EXPECT_LE(RS::base_rms_error(t.plane, r.base_points, t.truth), 0.03 * t.zmax);
+  for(int rings : {-1, 2})
+  {
+    const auto r = rings < 0 ? CGAL::Relief::extract_relief(mesh)
+                             : CGAL::Relief::extract_relief(
+                                 mesh, RP::reliable_erosion_rings(rings, RP::region_dilation_rings(rings)));
+    ASSERT_TRUE(r.success) << r.message;
+    if(rings > 0)
+      EXPECT_GT(r.detail_scale, 0.);
+    ASSERT_EQ(r.components.size(), 1u) << rings;
+    EXPECT_GE(RS::label_iou(r.is_relief, t.truth), 0.97) << rings;
+    EXPECT_LE(RS::base_rms_error(t.plane, r.base_points, t.truth), 0.03 * t.zmax) << rings;
+  }
 }
 
 TEST(HeightMap, RefusesAFileOfAnotherSize)

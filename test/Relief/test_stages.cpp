@@ -100,6 +100,26 @@ TEST(SmoothNormals, FollowTheBaseUnderTheRelief)
   }
 }
 
+TEST(SmoothNormals, ErosionKeepsItsWidthOnAFinerMesh)
+{
+  // 122,500 vertices, 3.5 times as fine across as the foundation suite: the
+  // slopes' chance agreements are bands wider than 2 rings here, and pinned they
+  // tilt the normals over the disc's top; the default erosion spans 1% of the
+  // bounding-box diagonal (5 rings here) and removes them
+  RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::disc, false, true, 350);
+  auto normals = g.mesh.add_property_map<V, RS::Vector>("v:n").first;
+  const auto largest_tilt = [&] {
+    double tilt = 0.;
+    for(V v : g.mesh.vertices())
+      tilt = std::max(tilt, angle_to_true_normal(g, v, normals[v]));
+    return tilt * 180. / CGAL_PI;
+  };
+  ASSERT_TRUE(CGAL::Relief::smooth_normals(g.mesh, normals));
+  EXPECT_LT(largest_tilt(), 0.1);
+  ASSERT_TRUE(CGAL::Relief::smooth_normals(g.mesh, normals, RP::reliable_erosion_rings(2)));
+  EXPECT_GT(largest_tilt(), 0.5);
+}
+
 TEST(SmoothNormals, ReliableSetExcludesTheRelief)
 {
   RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::ring);

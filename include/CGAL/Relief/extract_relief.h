@@ -117,9 +117,11 @@ struct Extraction_result : Segmentation_result
 ///     \cgalParamDefault{12}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{region_dilation_rings}
-///     \cgalParamDescription{rings added around the relief before the base is refilled, to cover its foot}
+///     \cgalParamDescription{rings added around the relief before the base is refilled, to cover its foot;
+///       also the rings the region grows by in a round}
 ///     \cgalParamType{int}
-///     \cgalParamDefault{2}
+///     \cgalParamDefault{the rings that span 1% of the bounding-box diagonal, at least 2 (2 up to 200 mean
+///       edge lengths along the diagonal), so that a finer mesh of the same surface covers the same foot}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{detail_scale}
 ///     \cgalParamDescription{wavelength, in input units, below which shapes are texture or noise:
@@ -172,8 +174,8 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
   opt.detail_scale = choose_parameter(get_parameter(np, internal_np::detail_scale), -1.);
   opt.smoothing_scale = choose_parameter(get_parameter(np, internal_np::smoothing_scale), 0.);
   opt.reliable_normal_cosine = choose_parameter(get_parameter(np, internal_np::reliable_normal_cosine), 0.99);
-  opt.reliable_erosion_rings = choose_parameter(get_parameter(np, internal_np::reliable_erosion_rings), 2);
-  opt.region_dilation_rings = choose_parameter(get_parameter(np, internal_np::region_dilation_rings), 2);
+  opt.reliable_erosion_rings = choose_parameter(get_parameter(np, internal_np::reliable_erosion_rings), -1);
+  opt.region_dilation_rings = choose_parameter(get_parameter(np, internal_np::region_dilation_rings), -1);
   opt.refinement_iterations = choose_parameter(get_parameter(np, internal_np::refinement_iterations), 12);
   opt.orientation = internal::orientation_parameter(np);
   opt.height_threshold = internal::threshold_parameter(np);

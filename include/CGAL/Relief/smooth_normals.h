@@ -59,7 +59,8 @@ struct Normal_smoothing_result : Stage_result
 ///   \cgalParamNBegin{reliable_erosion_rings}
 ///     \cgalParamDescription{rings removed from the reliable set, so that the slopes of a relief, where the smoothed and original normals can coincide by chance, do not pin tilted normals}
 ///     \cgalParamType{int}
-///     \cgalParamDefault{2}
+///     \cgalParamDefault{the rings that span 1% of the bounding-box diagonal, at least 2: the bands of chance
+///       agreement have a width on the surface, not a number of rings}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{reliable_vertex_map}
 ///     \cgalParamDescription{receives `true` for the reliable vertices}
@@ -96,7 +97,8 @@ Normal_smoothing_result smooth_normals(const TriangleMesh& tmesh, VertexNormalMa
     ctx.arrays, choose_parameter(get_parameter(np, internal_np::smoothing_scale), 0.));
   internal::Normal_smoothing_output out = internal::smooth_normals_core(
     ctx.arrays, result.smoothing_scale, choose_parameter(get_parameter(np, internal_np::reliable_normal_cosine), 0.99),
-    choose_parameter(get_parameter(np, internal_np::reliable_erosion_rings), 2), nullptr, solver);
+    internal::rings_spanning_width(ctx.arrays, choose_parameter(get_parameter(np, internal_np::reliable_erosion_rings), -1)),
+    nullptr, solver);
   result.success = out.status.success;
   result.message = out.status.reason;
   result.number_of_reliable_vertices = out.number_of_reliable;

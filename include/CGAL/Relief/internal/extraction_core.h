@@ -53,6 +53,22 @@ inline double effective_smoothing_scale(const Mesh_arrays& m, double requested)
   return 0.5 * bounding_box_diagonal(used);
 }
 
+/// Ring counts stand for widths on the surface: a relief's slope and foot span
+/// so many rings at one sampling and twice as many on a mesh of the same
+/// surface twice as fine. The defaults were set on the synthetic suite at 150
+/// samples across, where 1% of the bounding-box diagonal is 1.8 mean edge
+/// lengths and 2 rings span it; a finer mesh gets the rings that span that width
+/// (the same disc on a plane at 1M vertices kept 2 rings: base error 88% of the
+/// relief's height; with 12, 0.00%). A given count (>= 0) is kept.
+inline int rings_spanning_width(const Mesh_arrays& m, int requested)
+{
+  if(requested >= 0)
+    return requested;
+  const double width = 0.01 * 2. * effective_smoothing_scale(m, 0.);
+  const double rings = m.mean_edge_length > 0. ? std::ceil(width / m.mean_edge_length) : 2.;
+  return int(std::min(std::max(rings, 2.), 1e6));
+}
+
 /// L^T L depends on the connectivity only: callers that solve repeatedly pass
 /// it in; otherwise it is built into `own`.
 inline const Sparse& given_or_built_bilaplacian(const Mesh_arrays& m, const Sparse* given, Sparse& own)
@@ -671,8 +687,8 @@ struct Extraction_options
   double detail_scale = -1.;            // < 0: automatic, 0: none
   double smoothing_scale = 0.;          // <= 0: automatic
   double reliable_normal_cosine = 0.99; // the paper's fixed threshold
-  int reliable_erosion_rings = 2;
-  int region_dilation_rings = 2;
+  int reliable_erosion_rings = -1; // < 0: rings_spanning_width()
+  int region_dilation_rings = -1;  // < 0: rings_spanning_width()
   int refinement_iterations = 12;
   int orientation = AUTOMATIC_ORIENTATION;
   double height_threshold = std::numeric_limits<double>::quiet_NaN();

@@ -630,9 +630,12 @@ void try_finer_detail_scale(const Mesh_arrays& input, const Extraction_options& 
 /// the widest detail the detail scale removes. A scale given by the user is
 /// kept.
 template <typename Solver>
-Extraction_output extract_core(const Mesh_arrays& input, const Extraction_options& opt, Solver& solver,
+Extraction_output extract_core(const Mesh_arrays& input, const Extraction_options& given, Solver& solver,
                                const Progress& progress = Progress())
 {
+  Extraction_options opt = given;
+  opt.reliable_erosion_rings = rings_spanning_width(input, given.reliable_erosion_rings);
+  opt.region_dilation_rings = rings_spanning_width(input, given.region_dilation_rings);
   // L^T L depends on the connectivity only: built once for every system
   Stopwatch clock;
   const Sparse bilaplacian = internal::bilaplacian(input);
