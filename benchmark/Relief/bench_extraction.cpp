@@ -4,7 +4,8 @@
 // Speed of extraction against what a user would compare it with, on the same
 // generated meshes (a disc on a plane, irregular sampling) of 15K, 60K, 250K and
 // 1M vertices:
-//   Extraction        extract_relief(), with the seconds of each stage as counters
+//   Extraction        extract_relief(), with the seconds of each stage and the IoU and
+//                     base error (over the relief height) of its result as counters
 //   LaplacianLDLT     one SimplicialLDLT factorization and solve (3 right-hand sides)
 //                     of the uniform graph Laplacian with the boundary fixed
 //   FairKnownRegion   CGAL::Polygon_mesh_processing::fair() on the true relief grown by two rings
@@ -14,6 +15,7 @@
 
 #include <CGAL/Relief/extract_relief.h>
 
+#include "synthetic/relief_metrics.h"
 #include "synthetic/synthetic_relief.h"
 
 #include <CGAL/Polygon_mesh_processing/fair.h>
@@ -67,15 +69,22 @@ const Scene& scene(int side)
 
 void BM_Extraction(benchmark::State& state)
 {
-  const Mesh& m = scene(int(state.range(0))).truth.mesh;
+  const RS::Ground_truth& truth = scene(int(state.range(0))).truth;
+  const Mesh& m = truth.mesh;
   CGAL::Relief::Extraction_times times;
+  // a time is only worth reporting for a right answer
+  double iou = 0., base_error = 1.;
   for(auto _ : state)
   {
     const auto r = CGAL::Relief::extract_relief(m);
     if(!r.success)
       state.SkipWithError(r.message.c_str());
     times = r.times;
+    iou = RS::label_iou(r.is_relief, truth.label);
+    base_error = RS::base_rms_error(truth.base, r.base_points, truth.label) / truth.relief_height;
   }
+  state.counters["iou"] = iou;
+  state.counters["base_error"] = base_error;
   state.counters["vertices"] = double(m.number_of_vertices());
   state.counters["s_remove_detail"] = times.remove_detail;
   state.counters["s_smooth_normals"] = times.smooth_normals;

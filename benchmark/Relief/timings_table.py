@@ -27,8 +27,8 @@ def main():
         runs.setdefault(side, {})[name] = (seconds, b)
     sides = sorted(runs)
     print("| vertices | extraction | smooth normals | base | heights | refine | LDLT of L | fair, known region "
-          "| smooth_shape step | extraction / LDLT | extraction / fair |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "| smooth_shape step | extraction / LDLT | extraction / fair | IoU | base error |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for side in sides:
         r = runs[side]
         ext, b = r["Extraction"]
@@ -36,6 +36,7 @@ def main():
         row += ["%.3f s" % b[s] for s in STAGES]
         row += ["%.3f s" % r[k][0] if k in r else "-" for k, _ in REFERENCES]
         row += ["%.2fx" % (ext / r[k][0]) if k in r else "-" for k in ("LaplacianLDLT", "FairKnownRegion")]
+        row += ["%.4f" % b["iou"] if "iou" in b else "-", "%.2f%%" % (100. * b["base_error"]) if "base_error" in b else "-"]
         print("| " + " | ".join(row) + " |")
     if len(sides) >= 2 and all("Extraction" in runs[s] for s in sides[-2:]):
         a, b = (runs[s]["Extraction"][0] for s in sides[-2:])
