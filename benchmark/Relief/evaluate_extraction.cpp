@@ -5,11 +5,12 @@
 // given, on the real meshes whose true base is z = 0. Prints a Markdown table.
 //
 //   evaluate_extraction [--suite foundation|scan|all] [--resolution N] [--real DIR] [--paper] [--filter TEXT]
-//                       [--seeds N]
+//                       [--seeds N] [--rounds N]
 //
 // `--seeds N` runs every scan case on N random instances (its own, drawn from
 // its label, and N - 1 others), so that a verdict does not rest on one draw of
-// the triangulation, texture and noise.
+// the triangulation, texture and noise. `--rounds N` caps the refill rounds
+// (`refinement_iterations`, 12 by default; `--paper` is 0).
 //
 // The foundation suite: 5 bases x 4 reliefs x raised/lowered x irregular/regular.
 // The scan suite: textured and noisy backgrounds, several reliefs, a closed

@@ -426,13 +426,14 @@ inline bool boundary_loops(const Mesh_arrays& m, const std::vector<std::array<lo
 }
 
 /// The base surface under a given segmentation: the input, with the relief
-/// grown by its foot (two rings, as in the extraction) filled from around it.
+/// grown by its foot (the rings of the extraction's default dilation) filled
+/// from around it.
 template <typename Solver>
 Solve_status base_under_relief(const Mesh_arrays& m, const std::vector<char>& relief, std::vector<Vec3>& base,
                                Solver& solver)
 {
   base = m.points;
-  return fill_base_core(m, dilate(m, relief, 2), base, solver);
+  return fill_base_core(m, dilate(m, relief, rings_spanning_width(m, -1)), base, solver);
 }
 
 /// The vertices that move with the relief and the data of Algorithm 1.
