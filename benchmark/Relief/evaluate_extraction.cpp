@@ -4,7 +4,7 @@
 // Quality of relief extraction on the synthetic suite and, when the folder is
 // given, on the real meshes whose true base is z = 0. Prints a Markdown table.
 //
-//   evaluate_extraction [--suite foundation|scan|all] [--resolution N] [--real DIR] [--paper] [--filter TEXT]
+//   evaluate_extraction [--suite foundation|scan|finer|all] [--resolution N] [--real DIR] [--paper] [--filter TEXT]
 //                       [--seeds N] [--rounds N]
 //
 // `--seeds N` runs every scan case on N random instances (its own, drawn from
@@ -14,7 +14,8 @@
 //
 // The foundation suite: 5 bases x 4 reliefs x raised/lowered x irregular/regular.
 // The scan suite: textured and noisy backgrounds, several reliefs, a closed
-// sphere, reliefs cut by the boundary, and surfaces without relief.
+// sphere, reliefs cut by the boundary, and surfaces without relief. The finer
+// suite: textured cases sampled three times finer, the texture's wavelength kept.
 
 #include <CGAL/Relief/extract_relief.h>
 
@@ -101,6 +102,28 @@ static std::vector<Scan_case> scan_cases(int resolution)
   return cases;
 }
 
+// The finer-sampling suite: textured surfaces of the scan suite sampled three
+// times finer across, their texture keeping its wavelength on the surface (18
+// samples instead of 6), as a finer scan of the same object would: what the
+// extraction measures in edge lengths must follow.
+static std::vector<Scan_case> finer_cases(int resolution)
+{
+  std::vector<Scan_case> cases;
+  for(RS::Base b : {RS::Base::plane, RS::Base::sphere})
+    for(RS::Shape s : {RS::Shape::disc, RS::Shape::strokes})
+      for(bool random : {false, true})
+      {
+        Scan_case k;
+        k.c = RS::labelled_case(b, s, false, 3 * resolution, 0.15, random, 0.);
+        k.c.texture_wavelength = 18.;
+        k.c.seed = unsigned(std::hash<std::string>()(k.c.label()) % 100000u);
+        k.iou_bar = 0.95;
+        k.base_bar = 0.05;
+        cases.push_back(k);
+      }
+  return cases;
+}
+
 // A row of a summary table, in the order its kind of case first appears.
 struct Category
 {
@@ -151,7 +174,8 @@ static std::string category_name(const RS::Case& c)
   if(c.shape == RS::Shape::several)
     return "several reliefs (4)";
   if(c.texture > 0.)
-    return std::string(c.random_texture ? "random" : "periodic") + " texture " + percent(c.texture);
+    return std::string(c.random_texture ? "random" : "periodic") + " texture " + percent(c.texture) +
+           (c.texture_wavelength != 6. ? ", wavelength " + std::to_string(int(c.texture_wavelength + 0.5)) + " samples" : "");
   return c.noise > 0. ? "noise " + percent(c.noise) : "clean";
 }
 
@@ -242,14 +266,14 @@ int main(int argc, char** argv)
       paper = true;
     else
     {
-      std::fprintf(stderr, "usage: %s [--suite foundation|scan|all] [--resolution N] [--real DIR] [--paper] [--filter TEXT] "
+      std::fprintf(stderr, "usage: %s [--suite foundation|scan|finer|all] [--resolution N] [--real DIR] [--paper] [--filter TEXT] "
                            "[--seeds N] [--rounds N]\n", argv[0]);
       return 1;
     }
   }
-  if(suite != "foundation" && suite != "scan" && suite != "all")
+  if(suite != "foundation" && suite != "scan" && suite != "finer" && suite != "all")
   {
-    std::fprintf(stderr, "--suite takes foundation, scan or all\n");
+    std::fprintf(stderr, "--suite takes foundation, scan, finer or all\n");
     return 1;
   }
   if(paper)
@@ -262,7 +286,13 @@ int main(int argc, char** argv)
     double iou_sum = 0.;
     int count = 0, total = 0, scan_failures = 0;
     std::vector<Category> categories;
-    for(const Scan_case& k : scan_cases(resolution))
+    std::vector<Scan_case> suite_cases;
+    if(suite != "finer")
+      suite_cases = scan_cases(resolution);
+    if(suite != "scan")
+      for(const Scan_case& k : finer_cases(resolution))
+        suite_cases.push_back(k);
+    for(const Scan_case& k : suite_cases)
     {
       if(!filter.empty() && k.c.label().find(filter) == std::string::npos)
         continue;
@@ -275,12 +305,12 @@ int main(int argc, char** argv)
         scan_failures += !run_scan_case(drawn, rounds, iou_sum, count, categories);
       }
     }
-    std::printf("\nscan: %d cases, mean IoU %.4f over the %d with a relief, %d below the bar\n\n", total,
+    std::printf("\n%s: %d cases, mean IoU %.4f over the %d with a relief, %d below the bar\n\n", suite == "finer" ? "finer" : "scan", total,
                 count ? iou_sum / count : 0., count, scan_failures);
     print_scan_summary(categories);
     std::printf("\n");
     failures += scan_failures;
-    if(suite == "scan")
+    if(suite != "all")
       return failures == 0 ? 0 : 4;
   }
   std::printf("| case | vertices | IoU | base error / relief height | seconds | rounds | bar |\n");

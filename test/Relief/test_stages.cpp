@@ -120,6 +120,28 @@ TEST(SmoothNormals, ErosionKeepsItsWidthOnAFinerMesh)
   EXPECT_GT(largest_tilt(), 0.5);
 }
 
+TEST(MeshArrays, WidthsFollowTheSamplingBeyondTheSuites)
+{
+  namespace I = CGAL::Relief::internal;
+  // at 100 samples across (the scan suite) the mesh's own spacing and 2 rings
+  RS::Ground_truth coarse = make_case(RS::Base::plane, RS::Shape::disc, false, true, 100);
+  I::Mesh_context<RS::Mesh> c(coarse.mesh, get(CGAL::vertex_point, coarse.mesh));
+  EXPECT_EQ(I::reference_spacing(c.arrays), c.arrays.mean_edge_length);
+  EXPECT_EQ(I::rings_spanning_width(c.arrays, -1), 2);
+  // three times finer: 1/200 of the diagonal, so the rings and the widest
+  // detail candidate span what they span on the coarse mesh
+  RS::Ground_truth fine = make_case(RS::Base::plane, RS::Shape::disc, false, true, 300);
+  I::Mesh_context<RS::Mesh> f(fine.mesh, get(CGAL::vertex_point, fine.mesh));
+  const double diagonal = 2. * I::effective_smoothing_scale(f.arrays, 0.);
+  EXPECT_DOUBLE_EQ(I::reference_spacing(f.arrays), diagonal / 200.);
+  const int rings = I::rings_spanning_width(f.arrays, -1);
+  EXPECT_GE(rings * f.arrays.mean_edge_length, 0.01 * diagonal);
+  EXPECT_LT((rings - 1) * f.arrays.mean_edge_length, 0.01 * diagonal);
+  EXPECT_GE(rings, 4);
+  EXPECT_EQ(I::rings_spanning_width(f.arrays, 3), 3);
+  EXPECT_EQ(I::rings_spanning_width(f.arrays, 0), 0);
+}
+
 TEST(SmoothNormals, ReliableSetExcludesTheRelief)
 {
   RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::ring);

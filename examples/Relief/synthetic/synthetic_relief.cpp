@@ -228,7 +228,7 @@ class Vertex_maker
 {
 public:
   Vertex_maker(const Case& c, double step, Ground_truth& g)
-    : m_case(c), m_wavelength(texture_wavelength_in_samples * step), m_truth(g), m_rng(c.seed + 7919u),
+    : m_case(c), m_wavelength(c.texture_wavelength * step), m_truth(g), m_rng(c.seed + 7919u),
       m_noise(0., 1.)
   {}
 

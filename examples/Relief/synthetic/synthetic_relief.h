@@ -86,6 +86,11 @@ struct Case
   double relief_height = 0.08; // the parameter square is [-1, 1]^2; the closed sphere has radius 1
   double texture = 0.;         // background texture amplitude, as a fraction of relief_height
   bool random_texture = false; // value noise instead of a periodic pattern
+  // Wavelength of the texture in sample spacings: by default fine detail, 4.5
+  // times narrower than the narrowest relief slope of the suite at any
+  // resolution; a finer scan of the same textured surface has more samples per
+  // wavelength (18 at 300 samples across for the default's at 100).
+  double texture_wavelength = 6.;
   double noise = 0.;           // Gaussian noise on each coordinate, as a fraction of relief_height
   unsigned seed = 1;
 
@@ -95,7 +100,11 @@ struct Case
     if(base != Base::closed_sphere)
       l += irregular ? "/irregular" : "/regular";
     if(texture > 0.)
+    {
       l += (random_texture ? "/random-texture-" : "/periodic-texture-") + std::to_string(int(100. * texture + 0.5)) + "%";
+      if(texture_wavelength != 6.)
+        l += "-wavelength-" + std::to_string(int(texture_wavelength + 0.5));
+    }
     if(noise > 0.)
       l += "/noise-" + std::to_string(int(100. * noise + 0.5)) + "%";
     return l;
@@ -120,9 +129,6 @@ inline Case labelled_case(Base base, Shape shape, bool lowered, int resolution, 
   return c;
 }
 
-/// Wavelength of the background texture in sample spacings: fine detail, 4.5
-/// times narrower than the narrowest relief slope of the suite at any resolution.
-constexpr double texture_wavelength_in_samples = 6.;
 
 struct Ground_truth
 {

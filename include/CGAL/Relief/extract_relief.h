@@ -120,16 +120,17 @@ struct Extraction_result : Segmentation_result
 ///     \cgalParamDescription{rings added around the relief before the base is refilled, to cover its foot;
 ///       also the rings the region grows by in a round}
 ///     \cgalParamType{int}
-///     \cgalParamDefault{the rings that span 1% of the bounding-box diagonal, at least 2 (2 up to 200 mean
-///       edge lengths along the diagonal), so that a finer mesh of the same surface covers the same foot}
+///     \cgalParamDefault{2 rings, or on a mesh finer than 200 mean edge lengths along the bounding-box
+///       diagonal the rings that span 1% of it, so that a finer mesh of the same surface covers the same foot}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{detail_scale}
 ///     \cgalParamDescription{wavelength, in input units, below which shapes are texture or noise:
 ///       removed before the base is sought (the heights are still measured on the input);
 ///       0 removes nothing}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{automatic: the smallest of 0, 2, 4, 6, 8, 12 and 16 mean edge lengths (at most
-///       a quarter of the smoothing scale) that keeps 90% of the largest eroded set of reliable normals;
+///     \cgalParamDefault{automatic: the smallest of 0, 2, 4, 6, 8, 12 and 16 mean edge lengths (on a mesh
+///       finer than 200 mean edge lengths along the bounding-box diagonal, 1/200 of the diagonal stands for
+///       the edge length; at most a quarter of the smoothing scale) that keeps 90% of the largest eroded set of reliable normals;
 ///       0 when that set is below a tenth of the surface and below ten times the set of the surface as it is;
 ///       when a relief is found there, the next finer candidate is tried too and the run whose relief stands
 ///       out more clearly from the background is kept}

@@ -59,8 +59,9 @@ struct Normal_smoothing_result : Stage_result
 ///   \cgalParamNBegin{reliable_erosion_rings}
 ///     \cgalParamDescription{rings removed from the reliable set, so that the slopes of a relief, where the smoothed and original normals can coincide by chance, do not pin tilted normals}
 ///     \cgalParamType{int}
-///     \cgalParamDefault{the rings that span 1% of the bounding-box diagonal, at least 2: the bands of chance
-///       agreement have a width on the surface, not a number of rings}
+///     \cgalParamDefault{2 rings, or on a mesh finer than 200 mean edge lengths along the bounding-box
+///       diagonal the rings that span 1% of it: the bands of chance agreement have a width on the surface,
+///       not a number of rings}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{reliable_vertex_map}
 ///     \cgalParamDescription{receives `true` for the reliable vertices}

@@ -53,20 +53,30 @@ inline double effective_smoothing_scale(const Mesh_arrays& m, double requested)
   return 0.5 * bounding_box_diagonal(used);
 }
 
-/// Ring counts stand for widths on the surface: a relief's slope and foot span
-/// so many rings at one sampling and twice as many on a mesh of the same
-/// surface twice as fine. The defaults were set on the synthetic suite at 150
-/// samples across, where 1% of the bounding-box diagonal is 1.8 mean edge
-/// lengths and 2 rings span it; a finer mesh gets the rings that span that width
-/// (the same disc on a plane at 1M vertices kept 2 rings: base error 88% of the
-/// relief's height; with 12, 0.00%). A given count (>= 0) is kept.
+/// The sampling the defaults were set at: 200 mean edge lengths along the
+/// bounding-box diagonal (the synthetic suites, 100 and 150 samples across, have
+/// 92 to 185), or the mesh's own edge length when it is coarser. Widths on the
+/// surface (a relief's slope and foot, a texture's wavelength) span so many edges
+/// at one sampling and twice as many on a mesh of the same surface twice as fine,
+/// so the widths that the defaults give in edge lengths are measured in this
+/// spacing: the same surface sampled finer then gives the same result.
+inline double reference_spacing(const Mesh_arrays& m)
+{
+  return std::max(m.mean_edge_length, 2. * effective_smoothing_scale(m, 0.) / 200.);
+}
+
+/// Ring counts: 2 rings of the reference spacing (1% of the bounding-box
+/// diagonal on a fine mesh), in the mesh's own rings. With 2 rings whatever the
+/// sampling, the same disc on a plane came out with base error 0.00% at 60K
+/// vertices and 88% of the relief's height at 1M (with 12 rings there, 0.00%).
+/// A given count (>= 0) is kept.
 inline int rings_spanning_width(const Mesh_arrays& m, int requested)
 {
   if(requested >= 0)
     return requested;
-  const double width = 0.01 * 2. * effective_smoothing_scale(m, 0.);
-  const double rings = m.mean_edge_length > 0. ? std::ceil(width / m.mean_edge_length) : 2.;
-  return int(std::min(std::max(rings, 2.), 1e6));
+  if(!(m.mean_edge_length > 0.))
+    return 2;
+  return int(std::min(std::ceil(2. * reference_spacing(m) / m.mean_edge_length - 1e-9), 1e6));
 }
 
 /// L^T L depends on the connectivity only: callers that solve repeatedly pass

@@ -37,7 +37,9 @@ private:
 
 using Progress = std::function<void(const std::string&)>;
 
-/// The detail scale's candidates, finest first: multiples of the mean edge length `h`.
+/// The detail scale's candidates, finest first: multiples of `h`, the
+/// reference spacing (reference_spacing()), so that a texture of a given
+/// wavelength meets the same candidates on a finer scan of the same surface.
 inline std::vector<double> detail_scale_candidates(double h)
 {
   return {0., 2. * h, 4. * h, 6. * h, 8. * h, 12. * h, 16. * h};
@@ -157,7 +159,7 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
                                  Detail_cache& cache, bool& coherent)
 {
   coherent = false;
-  const double h = m.mean_edge_length;
+  const double h = reference_spacing(m);
   const double largest = widest_detail_scale(h, smoothing_scale);
   const std::size_t active = m.number_of_used_vertices();
   Solve_status status;
@@ -347,7 +349,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
       out.status = choose_detail_scale(input, opt, smoothing_scale, input_smoothed, bilaplacian, solver,
                                        out.detail_scale, filtered, smoothed_normals, cache, out.coherent_surface);
       // what the finer detail scale's run needs, or the next run's search
-      cache.keep_only(finer_detail_scale(input.mean_edge_length, out.detail_scale));
+      cache.keep_only(finer_detail_scale(reference_spacing(input), out.detail_scale));
     }
     else
     {
@@ -603,7 +605,7 @@ void try_finer_detail_scale(const Mesh_arrays& input, const Extraction_options& 
   if(!out.status.success || out.detail_scale <= 0. || out.segmentation.number_of_relief == 0 ||
      out.segmentation.user_threshold)
     return;
-  const double finer = finer_detail_scale(input.mean_edge_length, out.detail_scale);
+  const double finer = finer_detail_scale(reference_spacing(input), out.detail_scale);
   if(finer <= 0.)
     return;
   if(progress)
@@ -674,7 +676,7 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     // scallop at 262,144 vertices: 95%). Not where 19 vertices in 20 are
     // reliable, the base then being the input nearly everywhere (the synthetic
     // surfaces without relief keep 98 to 100%, those with one at most 88%).
-    const double widest_scale = widest_detail_scale(input.mean_edge_length, scale);
+    const double widest_scale = widest_detail_scale(reference_spacing(input), scale);
     if(opt.detail_scale < 0. && widest_scale > 0. && out.status.success && out.coherent_surface &&
        out.segmentation.number_of_relief == 0 && !out.segmentation.user_threshold && 20 * used_reliable() < 19 * used)
     {
