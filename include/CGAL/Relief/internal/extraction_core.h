@@ -55,7 +55,7 @@ inline double effective_smoothing_scale(const Mesh_arrays& m, double requested)
 
 /// The sampling the defaults were set at: 200 mean edge lengths along the
 /// bounding-box diagonal (the synthetic suites, 100 and 150 samples across, have
-/// 92 to 185), or the mesh's own edge length when it is coarser. Widths on the
+/// 90 to 186), or the mesh's own edge length when it is coarser. Widths on the
 /// surface (a relief's slope and foot, a texture's wavelength) span so many edges
 /// at one sampling and twice as many on a mesh of the same surface twice as fine,
 /// so the widths that the defaults give in edge lengths are measured in this
