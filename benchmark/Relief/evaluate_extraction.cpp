@@ -114,9 +114,8 @@ static std::vector<Scan_case> finer_cases(int resolution)
       for(bool random : {false, true})
       {
         Scan_case k;
-        k.c = RS::labelled_case(b, s, false, 3 * resolution, 0.15, random, 0.);
-        k.c.texture_wavelength = 18.;
-        k.c.seed = unsigned(std::hash<std::string>()(k.c.label()) % 100000u);
+        k.c = RS::labelled_case(b, s, false, 3 * resolution, 0.15, random, 0., true,
+                                3. * RS::default_texture_wavelength);
         k.iou_bar = 0.95;
         k.base_bar = 0.05;
         cases.push_back(k);
@@ -175,7 +174,7 @@ static std::string category_name(const RS::Case& c)
     return "several reliefs (4)";
   if(c.texture > 0.)
     return std::string(c.random_texture ? "random" : "periodic") + " texture " + percent(c.texture) +
-           (c.texture_wavelength != 6. ? ", wavelength " + std::to_string(int(c.texture_wavelength + 0.5)) + " samples" : "");
+           (c.texture_wavelength != RS::default_texture_wavelength ? ", wavelength " + std::to_string(int(c.texture_wavelength + 0.5)) + " samples" : "");
   return c.noise > 0. ? "noise " + percent(c.noise) : "clean";
 }
 

@@ -76,6 +76,11 @@ inline std::string name(Shape s)
   }
 }
 
+/// Wavelength of the background texture in sample spacings, by default: fine
+/// detail, 4.5 times narrower than the narrowest relief slope of the suite at
+/// any resolution.
+constexpr double default_texture_wavelength = 6.;
+
 struct Case
 {
   Base base = Base::plane;
@@ -86,11 +91,10 @@ struct Case
   double relief_height = 0.08; // the parameter square is [-1, 1]^2; the closed sphere has radius 1
   double texture = 0.;         // background texture amplitude, as a fraction of relief_height
   bool random_texture = false; // value noise instead of a periodic pattern
-  // Wavelength of the texture in sample spacings: by default fine detail, 4.5
-  // times narrower than the narrowest relief slope of the suite at any
-  // resolution; a finer scan of the same textured surface has more samples per
-  // wavelength (18 at 300 samples across for the default's at 100).
-  double texture_wavelength = 6.;
+  // Wavelength of the texture in sample spacings: a finer scan of the same
+  // textured surface has more samples per wavelength (18 at 300 samples across
+  // for the default's at 100).
+  double texture_wavelength = default_texture_wavelength;
   double noise = 0.;           // Gaussian noise on each coordinate, as a fraction of relief_height
   unsigned seed = 1;
 
@@ -102,7 +106,7 @@ struct Case
     if(texture > 0.)
     {
       l += (random_texture ? "/random-texture-" : "/periodic-texture-") + std::to_string(int(100. * texture + 0.5)) + "%";
-      if(texture_wavelength != 6.)
+      if(texture_wavelength != default_texture_wavelength)
         l += "-wavelength-" + std::to_string(int(texture_wavelength + 0.5));
     }
     if(noise > 0.)
@@ -114,7 +118,8 @@ struct Case
 /// A case whose seed comes from its label: the same case gives the same mesh in
 /// the tests and in the evaluation, whatever else they run.
 inline Case labelled_case(Base base, Shape shape, bool lowered, int resolution, double texture = 0.,
-                          bool random_texture = false, double noise = 0., bool irregular = true)
+                          bool random_texture = false, double noise = 0., bool irregular = true,
+                          double texture_wavelength = default_texture_wavelength)
 {
   Case c;
   c.base = base;
@@ -125,10 +130,10 @@ inline Case labelled_case(Base base, Shape shape, bool lowered, int resolution, 
   c.texture = texture;
   c.random_texture = random_texture;
   c.noise = noise;
+  c.texture_wavelength = texture_wavelength;
   c.seed = unsigned(std::hash<std::string>()(c.label()) % 100000u);
   return c;
 }
-
 
 struct Ground_truth
 {
