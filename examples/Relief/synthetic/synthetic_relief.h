@@ -14,11 +14,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <functional>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
