@@ -437,6 +437,26 @@ TEST(ScanInput, HighReliefWithoutClearBaseHasLowConfidence)
     ASSERT_TRUE(std::isfinite(h));
 }
 
+TEST(ScanInput, SurfaceCoveredWithReliefIsNotCalledReliefFree)
+{
+  // the toppings cover the pizza: 5% of its normals follow the smoothed surface,
+  // and no relief stands out of a background that is not there
+  Mesh mesh;
+  if(const std::string skip = read_real_mesh("pizza.obj", mesh); !skip.empty())
+    GTEST_SKIP() << skip;
+  const auto r = CGAL::Relief::extract_relief(mesh);
+  ASSERT_TRUE(r.success) << r.message;
+  // found relief, or an empty answer that says it rests on no background
+  EXPECT_TRUE(r.number_of_relief_vertices > 0 || r.confidence == CGAL::Relief::Extraction_confidence::low);
+  if(r.number_of_relief_vertices == 0)
+  {
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_NE(r.warnings.front().find("no clear base"), std::string::npos) << r.warnings.front();
+  }
+  for(double h : r.heights)
+    ASSERT_TRUE(std::isfinite(h));
+}
+
 TEST(ScanInput, ClosedRoundedCubeFindsTheBumpOfEveryFace)
 {
   // At the default smoothing scale (half the diagonal) the smoothed cube is a

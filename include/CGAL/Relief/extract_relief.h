@@ -84,7 +84,8 @@ struct Extraction_result : Segmentation_result
   /// `low` when some warning below says the base is partly guessed.
   Extraction_confidence confidence = Extraction_confidence::high;
   /// One line per thing the user should know: a relief reaching the boundary, a relief
-  /// covering most of the surface, a relief barely above the background.
+  /// covering most of the surface, a relief barely above the background, no relief
+  /// found on a surface that has almost no background to compare with.
   std::vector<std::string> warnings;
   /// Rounds of base refill that were run.
   int refinement_rounds = 0;

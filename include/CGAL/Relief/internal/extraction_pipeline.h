@@ -37,12 +37,12 @@ private:
 
 using Progress = std::function<void(const std::string&)>;
 
-/// The detail scale's candidates, finest first: multiples of `h`, the
+/// The detail scale's candidates, finest first: multiples of `spacing`, the
 /// reference spacing (reference_spacing()), so that a texture of a given
 /// wavelength meets the same candidates on a finer scan of the same surface.
-inline std::vector<double> detail_scale_candidates(double h)
+inline std::vector<double> detail_scale_candidates(double spacing)
 {
-  return {0., 2. * h, 4. * h, 6. * h, 8. * h, 12. * h, 16. * h};
+  return {0., 2. * spacing, 4. * spacing, 6. * spacing, 8. * spacing, 12. * spacing, 16. * spacing};
 }
 
 /// What the detail scale's search computed, kept for a later run: the
@@ -72,10 +72,10 @@ struct Detail_cache
 };
 
 /// The candidate just below `scale`, 0 when there is none.
-inline double finer_detail_scale(double h, double scale)
+inline double finer_detail_scale(double spacing, double scale)
 {
   double finer = 0.;
-  for(double candidate : detail_scale_candidates(h))
+  for(double candidate : detail_scale_candidates(spacing))
     if(candidate < scale * (1. - 1e-9))
       finer = candidate;
   return finer;
@@ -83,10 +83,10 @@ inline double finer_detail_scale(double h, double scale)
 
 /// The widest candidate that the smoothing at `smoothing_scale` leaves room
 /// for (a quarter of it), 0 when there is none.
-inline double widest_detail_scale(double h, double smoothing_scale)
+inline double widest_detail_scale(double spacing, double smoothing_scale)
 {
   double widest = 0.;
-  for(double candidate : detail_scale_candidates(h))
+  for(double candidate : detail_scale_candidates(spacing))
     if(candidate <= 0.25 * smoothing_scale)
       widest = candidate;
   return widest;
@@ -159,14 +159,14 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
                                  Detail_cache& cache, bool& coherent)
 {
   coherent = false;
-  const double h = reference_spacing(m);
-  const double largest = widest_detail_scale(h, smoothing_scale);
+  const double spacing = reference_spacing(m);
+  const double largest = widest_detail_scale(spacing, smoothing_scale);
   const std::size_t active = m.number_of_used_vertices();
   Solve_status status;
   std::vector<double> scales;
   std::vector<std::ptrdiff_t> kept;
   Mesh_arrays low; // the mesh with the positions of each candidate in turn
-  for(double candidate : detail_scale_candidates(h))
+  for(double candidate : detail_scale_candidates(spacing))
   {
     if(candidate > largest)
       break;
@@ -293,8 +293,34 @@ inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m,
 /// What makes the base partly a guess: a relief that reaches the boundary (the
 /// base there is extrapolated from one side), and a relief that covers most of
 /// the surface (the background is then the smaller part and may not be one).
+/// "No relief" is an answer only where there is a background to compare with:
+/// the reliable normals, those that follow the smoothed surface. When they
+/// cover less than a tenth of the surface (the share the detail scale's search
+/// asks of a usable background), the surface disagrees with any smooth base
+/// nearly everywhere, as a surface covered with relief does (`pizza.obj`: 5%;
+/// the synthetic surfaces without relief keep 51 to 100%, textured and noisy
+/// ones included), so the empty result gets a warning instead of high confidence.
+inline void warn_without_background(const Mesh_arrays& m, Extraction_output& out)
+{
+  if(out.segmentation.number_of_relief > 0 || out.reliable.size() != m.number_of_vertices())
+    return;
+  std::size_t reliable = 0, used = 0;
+  for(std::size_t i = 0; i < m.number_of_vertices(); ++i)
+    if(m.valence(i) > 0)
+    {
+      ++used;
+      reliable += out.reliable[i] ? 1 : 0;
+    }
+  if(used > 0 && 10 * reliable < used)
+    out.warnings.push_back("no relief stands out, but only " +
+                           std::to_string(int(100. * double(reliable) / double(used) + 0.5)) +
+                           "% of the surface follows the smoothed surface: the surface may be relief all over, "
+                           "with no clear base");
+}
+
 inline void add_warnings(const Mesh_arrays& m, Extraction_output& out)
 {
+  warn_without_background(m, out);
   out.component_summaries = summarize_components(m, out.heights, out.components, out.number_of_components);
   double relief_area = 0., total_area = 0.;
   for(std::size_t f = 0; f < m.faces.size(); ++f)
@@ -427,6 +453,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
       if(&m != &input)
         out.heights = heights_core(input, out.base);
       out.components.assign(n, 0);
+      warn_without_background(input, out);
       return out;
     }
   }
@@ -675,7 +702,8 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     // set) would keep the surface as it is, whose set is that large (the
     // scallop at 262,144 vertices: 95%). Not where 19 vertices in 20 are
     // reliable, the base then being the input nearly everywhere (the synthetic
-    // surfaces without relief keep 98 to 100%, those with one at most 88%).
+    // surfaces without relief keep 98 to 100%, those with one at most 88%;
+    // these shares were measured with an erosion of 2 rings).
     const double widest_scale = widest_detail_scale(reference_spacing(input), scale);
     if(opt.detail_scale < 0. && widest_scale > 0. && out.status.success && out.coherent_surface &&
        out.segmentation.number_of_relief == 0 && !out.segmentation.user_threshold && 20 * used_reliable() < 19 * used)
