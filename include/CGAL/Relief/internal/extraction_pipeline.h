@@ -290,9 +290,6 @@ inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m,
   return s;
 }
 
-/// What makes the base partly a guess: a relief that reaches the boundary (the
-/// base there is extrapolated from one side), and a relief that covers most of
-/// the surface (the background is then the smaller part and may not be one).
 /// "No relief" is an answer only where there is a background to compare with:
 /// the reliable normals, those that follow the smoothed surface. When they
 /// cover less than a tenth of the surface (the share the detail scale's search
@@ -318,6 +315,10 @@ inline void warn_without_background(const Mesh_arrays& m, Extraction_output& out
                            "with no clear base");
 }
 
+/// What makes the base partly a guess: a relief that reaches the boundary (the
+/// base there is extrapolated from one side), a relief that covers most of the
+/// surface (the background is then the smaller part and may not be one), and no
+/// relief where there is no background (warn_without_background()).
 inline void add_warnings(const Mesh_arrays& m, Extraction_output& out)
 {
   warn_without_background(m, out);
