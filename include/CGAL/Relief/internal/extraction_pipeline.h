@@ -290,6 +290,16 @@ inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m,
   return s;
 }
 
+/// The reliable vertices that belong to a face (isolated ones count as
+/// reliable, and are not used).
+inline std::size_t number_of_used_reliable(const Mesh_arrays& m, const std::vector<char>& reliable)
+{
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < reliable.size(); ++i)
+    count += reliable[i] && m.valence(i) > 0;
+  return count;
+}
+
 /// "No relief" is an answer only where there is a background to compare with:
 /// the reliable normals, those that follow the smoothed surface. When they
 /// cover less than a tenth of the surface (the share the detail scale's search
@@ -301,13 +311,7 @@ inline void warn_without_background(const Mesh_arrays& m, Extraction_output& out
 {
   if(out.segmentation.number_of_relief > 0 || out.reliable.size() != m.number_of_vertices())
     return;
-  std::size_t reliable = 0, used = 0;
-  for(std::size_t i = 0; i < m.number_of_vertices(); ++i)
-    if(m.valence(i) > 0)
-    {
-      ++used;
-      reliable += out.reliable[i] ? 1 : 0;
-    }
+  const std::size_t reliable = number_of_used_reliable(m, out.reliable), used = m.number_of_used_vertices();
   if(used > 0 && 10 * reliable < used)
     out.warnings.push_back("no relief stands out, but only " +
                            std::to_string(int(100. * double(reliable) / double(used) + 0.5)) +
@@ -454,7 +458,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
       if(&m != &input)
         out.heights = heights_core(input, out.base);
       out.components.assign(n, 0);
-      warn_without_background(input, out);
+      add_warnings(input, out);
       return out;
     }
   }
@@ -686,13 +690,7 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     Extraction_output out =
       extract_at_scale(input, opt, scale, bilaplacian, solver, progress, cache);
     spent += out.times;
-    // isolated vertices count as reliable, and are not used
-    const auto used_reliable = [&] {
-      std::size_t reliable = 0;
-      for(std::size_t i = 0; i < out.reliable.size(); ++i)
-        reliable += out.reliable[i] && input.valence(i) > 0;
-      return reliable;
-    };
+    const auto used_reliable = [&] { return number_of_used_reliable(input, out.reliable); };
     // Half of the surface reliable as it is skips the detail scale's search.
     // A wide smooth relief can keep that many: the scallop height map at
     // 65,536 vertices keeps 51%, among them 11% of its relief, whose gentle
