@@ -349,6 +349,20 @@ TEST(ScanInput, GivenDetailScaleIsKept)
   EXPECT_GT(given.number_of_relief_vertices, 0u);
 }
 
+TEST(ScanInput, DetailScaleAtTheSmoothingScaleIsRefused)
+{
+  // a low-pass at the smoothing's own cut-off would take the relief away with the detail
+  const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::plane, RS::Shape::disc, false, 30));
+  const auto at = CGAL::Relief::extract_relief(g.mesh, RP::smoothing_scale(0.5, RP::detail_scale(0.5)));
+  EXPECT_FALSE(at.success);
+  EXPECT_NE(at.message.find("detail scale (0.5) must be smaller than the smoothing scale (0.5)"), std::string::npos)
+    << at.message;
+  const auto below = CGAL::Relief::extract_relief(g.mesh, RP::smoothing_scale(0.5, RP::detail_scale(0.1)));
+  ASSERT_TRUE(below.success) << below.message;
+  EXPECT_EQ(below.detail_scale, 0.1);
+  EXPECT_EQ(below.smoothing_scale, 0.5);
+}
+
 TEST(ScanInput, SeveralReliefsGetOneComponentEach)
 {
   const Scan_quality q = run_scan_case(scan_case(RS::Base::cylinder, RS::Shape::several, 0., false, 0.));

@@ -173,6 +173,35 @@ TEST_F(Tool, UserThreshold)
   EXPECT_NE(slurp(p("r.json")).find("\"threshold_from_user\": true"), std::string::npos);
 }
 
+TEST_F(Tool, GivenScalesAreUsedAndReported)
+{
+  const std::string in = generate("--shape disc --texture 0.15 --random-texture", "textured.off");
+  auto reported = [&](const std::string& report, const std::string& key) {
+    const std::string text = slurp(report), field = "\"" + key + "\": ";
+    const std::size_t at = text.find(field);
+    return at == std::string::npos ? -1. : std::atof(text.c_str() + at + field.size());
+  };
+  ASSERT_EQ(run("extract " + in + " --report " + p("auto.json")).code, 0);
+  EXPECT_GT(reported(p("auto.json"), "detail_scale"), 0.); // the texture is found without an option
+  Outcome r = run("extract " + in + " --detail-scale 0 --smoothing-scale 0.9 --report " + p("given.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(reported(p("given.json"), "detail_scale"), 0.);
+  EXPECT_EQ(reported(p("given.json"), "smoothing_scale"), 0.9);
+  // a detail as wide as the smoothing scale: refused by the extraction, nothing written
+  r = run("extract " + in + " --detail-scale 0.9 --smoothing-scale 0.9 --labels " + p("l.txt"));
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("must be smaller than the smoothing scale"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(p("l.txt")));
+  for(const std::string bad : {"--smoothing-scale 0", "--smoothing-scale -1", "--smoothing-scale abc",
+                               "--detail-scale -0.1", "--detail-scale inf", "--detail-scale"})
+  {
+    r = run("extract " + in + " " + bad + " --labels " + p("l.txt"));
+    EXPECT_EQ(r.code, 1) << bad;
+    EXPECT_NE(r.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << ": " << r.err;
+    EXPECT_FALSE(fs::exists(p("l.txt"))) << bad;
+  }
+}
+
 TEST_F(Tool, HelpAndUsageErrors)
 {
   EXPECT_EQ(run("--help").code, 0);

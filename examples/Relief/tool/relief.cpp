@@ -84,6 +84,13 @@ const char* extract_help =
   "  --threshold T       relief is what stands more than T (input units, > 0) above the\n"
   "                      base (below it, for an engraved relief); default: automatic\n"
   "  --orientation O     raised, lowered or auto (default auto)\n"
+  "  --smoothing-scale S the cut-off wavelength of the normal smoothing (input units,\n"
+  "                      > 0): shapes narrower than S are relief; default: half the\n"
+  "                      bounding box's diagonal, lowered on a closed mesh until a\n"
+  "                      relief stands out (the report says which scale was used)\n"
+  "  --detail-scale D    texture and scan noise narrower than D (input units, >= 0)\n"
+  "                      are removed before the base is sought; 0 removes nothing;\n"
+  "                      default: automatic (the report says which scale was used)\n"
   "  --report R.json     counts, threshold, orientation, components (vertices, area,\n"
   "                      maximum height, bounding box), warnings, confidence, the\n"
   "                      detail and smoothing scales used, seconds\n"
@@ -97,6 +104,8 @@ struct Extract_options
   std::string input, out_ply, base, heights, labels, relief_mesh, report, components, roi_vertices;
   std::vector<double> roi_sphere; // x, y, z, radius
   double threshold = std::numeric_limits<double>::quiet_NaN();
+  double smoothing_scale = 0.; // 0: automatic
+  double detail_scale = -1.;   // negative: automatic
   CGAL::Relief::Relief_orientation orientation = CGAL::Relief::Relief_orientation::automatic;
   bool quiet = false;
 };
@@ -188,6 +197,18 @@ int run_extract(int argc, char** argv)
       std::string t;
       if(!value(t) || !parse_number(t.c_str(), o.threshold) || !(o.threshold > 0.))
         return fail(EXIT_USAGE, "--threshold needs a positive number");
+    }
+    else if(a == "--smoothing-scale")
+    {
+      std::string t;
+      if(!value(t) || !parse_number(t.c_str(), o.smoothing_scale) || !(o.smoothing_scale > 0.))
+        return fail(EXIT_USAGE, "--smoothing-scale needs a positive length, in input units");
+    }
+    else if(a == "--detail-scale")
+    {
+      std::string t;
+      if(!value(t) || !parse_number(t.c_str(), o.detail_scale) || !(o.detail_scale >= 0.))
+        return fail(EXIT_USAGE, "--detail-scale needs a length of at least 0, in input units (0: remove nothing)");
     }
     else if(a == "--orientation")
     {
@@ -286,7 +307,11 @@ int run_extract(int argc, char** argv)
   std::function<void(const std::string&)> progress;
   if(verbose)
     progress = [](const std::string& stage) { std::cerr << "relief: " << stage << "...\n"; };
-  const auto np = RP::height_threshold(o.threshold, RP::relief_orientation(o.orientation, RP::progress_callback(progress)));
+  const auto np = RP::height_threshold(
+    o.threshold,
+    RP::relief_orientation(o.orientation,
+                           RP::smoothing_scale(o.smoothing_scale,
+                                               RP::detail_scale(o.detail_scale, RP::progress_callback(progress)))));
   const auto result = has_roi ? CGAL::Relief::extract_relief(mesh, RP::region_of_interest_map(roi, np))
                               : CGAL::Relief::extract_relief(mesh, np);
   if(!result.success)

@@ -12,8 +12,10 @@
 
 #include <chrono>
 #include <functional>
+#include <iomanip>
 #include <limits>
 #include <map>
+#include <sstream>
 
 namespace CGAL {
 namespace Relief {
@@ -667,6 +669,20 @@ template <typename Solver>
 Extraction_output extract_core(const Mesh_arrays& input, const Extraction_options& given, Solver& solver,
                                const Progress& progress = Progress())
 {
+  // Detail is the finest part of what the smoothing calls relief: a low-pass
+  // at or beyond the smoothing's own cut-off would remove the relief itself.
+  const double smoothing_given_or_default = effective_smoothing_scale(input, given.smoothing_scale);
+  if(given.detail_scale > 0. && given.detail_scale >= smoothing_given_or_default)
+  {
+    std::ostringstream reason;
+    reason << std::setprecision(6) << "the detail scale (" << given.detail_scale
+           << ") must be smaller than the smoothing scale (" << smoothing_given_or_default
+           << "): the low-pass would remove the relief with the detail";
+    Extraction_output refused;
+    refused.status.success = false;
+    refused.status.reason = reason.str();
+    return refused;
+  }
   Extraction_options opt = given;
   opt.reliable_erosion_rings = rings_spanning_width(input, given.reliable_erosion_rings);
   opt.region_dilation_rings = rings_spanning_width(input, given.region_dilation_rings);
@@ -718,7 +734,8 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     }
     const double lower = scale / std::sqrt(2.);
     if(!may_lower || !out.status.success || !out.anchored_on_reliable ||
-       out.segmentation.number_of_relief > 0 || lower < lowest_scale || used_reliable() >= used)
+       out.segmentation.number_of_relief > 0 || lower < lowest_scale || lower <= opt.detail_scale ||
+       used_reliable() >= used)
     {
       if(opt.detail_scale < 0.)
         try_finer_detail_scale(input, opt, scale, bilaplacian, solver, progress, cache, out, spent);
