@@ -16,6 +16,13 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <type_traits>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#endif
 
 namespace CGAL {
 namespace Relief {
@@ -134,6 +141,67 @@ Solve_status cached_smoothed_normals(const Mesh_arrays& low, double scale, doubl
   return status;
 }
 
+/// Below this many nonzeros in the bilaplacian, the default solver factors a
+/// system with `SimplicialLDLT`, on one core (above it CHOLMOD's blocks use
+/// every core), and two factorizations at once take little memory.
+constexpr Eigen::Index side_by_side_below = 1000000;
+
+/// The detail scale's candidates are independent solves (a low-pass, then the
+/// smoothed normals of the low-passed surface): on a system that one core
+/// factors, they are run side by side, each with a solver of its own, and
+/// their results go to `cache`, where the search then finds them. A candidate
+/// that fails is left out, for the search to compute and report.
+template <typename Solver>
+void cache_candidates_side_by_side(const Mesh_arrays& m, const std::vector<double>& candidates,
+                                   double smoothing_scale, const Sparse& bilaplacian, Detail_cache& cache)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr(std::is_default_constructible<Solver>::value)
+  {
+    if(bilaplacian.nonZeros() >= side_by_side_below)
+      return;
+    if(cache.normals_smoothing_scale != smoothing_scale)
+    {
+      cache.normals.clear();
+      cache.normals_smoothing_scale = smoothing_scale;
+    }
+    std::vector<double> missing;
+    for(double c : candidates)
+      if(c > 0. && cache.normals.count(c) == 0)
+        missing.push_back(c);
+    if(missing.size() < 2)
+      return;
+    std::vector<std::vector<Vec3> > points(missing.size()), normals(missing.size());
+    std::vector<char> solved(missing.size(), 0);
+    tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, missing.size(), 1),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for(std::size_t k = range.begin(); k != range.end(); ++k)
+        {
+          Solver solver;
+          Mesh_arrays low = m;
+          const auto known = cache.positions.find(missing[k]); // read only while the tasks run
+          if(known != cache.positions.end())
+            low.points = known->second;
+          else if(!low_pass_positions(m, missing[k], low.points, solver, bilaplacian).success)
+            continue;
+          solved[k] = smoothed_surface_normals(low, smoothing_scale, solver, normals[k], &bilaplacian).success;
+          points[k] = std::move(low.points);
+        }
+      },
+      tbb::simple_partitioner());
+    for(std::size_t k = 0; k < missing.size(); ++k)
+      if(solved[k])
+      {
+        cache.positions[missing[k]] = std::move(points[k]);
+        cache.normals[missing[k]] = std::move(normals[k]);
+      }
+  }
+#else
+  (void)m, (void)candidates, (void)smoothing_scale, (void)bilaplacian, (void)cache;
+#endif
+}
+
 /// Fine detail (a texture, scan noise) makes every normal disagree with the
 /// smoothed surface, so that the reliable set shrinks to scattered points that
 /// the erosion removes. The positions are low-passed at 0, 2h, 4h, 6h, 8h, 12h, 16h (h
@@ -176,7 +244,15 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
     if(candidate > 0.)
     {
       if(low.points.empty())
+      {
         low = m;
+        // every candidate up to the widest is needed from here on
+        std::vector<double> remaining;
+        for(double c : detail_scale_candidates(spacing))
+          if(c > 0. && c <= largest)
+            remaining.push_back(c);
+        cache_candidates_side_by_side<Solver>(m, remaining, smoothing_scale, bilaplacian, cache);
+      }
       status = cached_low_pass(m, candidate, bilaplacian, solver, cache, low.points);
       if(!status.success)
         return status;
