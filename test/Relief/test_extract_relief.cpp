@@ -502,6 +502,12 @@ TEST(ScanInput, ClosedRoundedCubeFindsTheBumpOfEveryFace)
   EXPECT_EQ(sides.size(), 6u);
   for(double h : r.heights)
     ASSERT_TRUE(std::isfinite(h));
+  // the lowering stops above a given detail scale: detail is finer than relief
+  const double detail = 1.05 * r.smoothing_scale; // below the default, above where the lowering went
+  const auto with_detail = CGAL::Relief::extract_relief(mesh, RP::detail_scale(detail));
+  ASSERT_TRUE(with_detail.success) << with_detail.message;
+  EXPECT_EQ(with_detail.detail_scale, detail);
+  EXPECT_GT(with_detail.smoothing_scale, detail);
 }
 
 TEST(ScanInput, RegionOfInterestLimitsTheWork)
