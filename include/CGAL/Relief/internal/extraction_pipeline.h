@@ -68,6 +68,21 @@ struct Detail_cache
   /// Drops what a run with detail scale `scale` at the current smoothing scale
   /// alone may use again: every other candidate (positions too unless
   /// `keep_every_position`).
+  /// Whether the smoothed normals at `smoothing_scale` of the surface low-passed at `scale` are kept.
+  bool has_normals(double smoothing_scale, double scale) const
+  {
+    return normals_smoothing_scale == smoothing_scale && normals.count(scale) > 0;
+  }
+
+  /// Keeps those normals; the normals of another smoothing scale go.
+  void keep_normals(double smoothing_scale, double scale, std::vector<Vec3> smoothed)
+  {
+    if(normals_smoothing_scale != smoothing_scale)
+      normals.clear();
+    normals_smoothing_scale = smoothing_scale;
+    normals[scale] = std::move(smoothed);
+  }
+
   void keep_only(double scale)
   {
     for(auto* kept : {&normals, &positions})
@@ -125,19 +140,14 @@ Solve_status cached_smoothed_normals(const Mesh_arrays& low, double scale, doubl
                                      const Sparse& bilaplacian, Solver& solver, Detail_cache& cache,
                                      std::vector<Vec3>& normals)
 {
-  if(cache.normals_smoothing_scale == smoothing_scale && cache.normals.count(scale) > 0)
+  if(cache.has_normals(smoothing_scale, scale))
   {
     normals = cache.normals.at(scale);
     return Solve_status();
   }
   const Solve_status status = smoothed_surface_normals(low, smoothing_scale, solver, normals, &bilaplacian);
   if(status.success)
-  {
-    if(cache.normals_smoothing_scale != smoothing_scale)
-      cache.normals.clear();
-    cache.normals_smoothing_scale = smoothing_scale;
-    cache.normals[scale] = normals;
-  }
+    cache.keep_normals(smoothing_scale, scale, normals);
   return status;
 }
 
@@ -160,14 +170,9 @@ void cache_candidates_side_by_side(const Mesh_arrays& m, const std::vector<doubl
   {
     if(bilaplacian.nonZeros() >= side_by_side_below)
       return;
-    if(cache.normals_smoothing_scale != smoothing_scale)
-    {
-      cache.normals.clear();
-      cache.normals_smoothing_scale = smoothing_scale;
-    }
     std::vector<double> missing;
     for(double c : candidates)
-      if(c > 0. && cache.normals.count(c) == 0)
+      if(c > 0. && !cache.has_normals(smoothing_scale, c))
         missing.push_back(c);
     if(missing.size() < 2)
       return;
@@ -194,7 +199,7 @@ void cache_candidates_side_by_side(const Mesh_arrays& m, const std::vector<doubl
       if(solved[k])
       {
         cache.positions[missing[k]] = std::move(points[k]);
-        cache.normals[missing[k]] = std::move(normals[k]);
+        cache.keep_normals(smoothing_scale, missing[k], std::move(normals[k]));
       }
   }
 #else
@@ -249,7 +254,7 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
         // every candidate up to the widest is needed from here on
         std::vector<double> remaining;
         for(double c : detail_scale_candidates(spacing))
-          if(c > 0. && c <= largest)
+          if(c <= largest)
             remaining.push_back(c);
         cache_candidates_side_by_side<Solver>(m, remaining, smoothing_scale, bilaplacian, cache);
       }
@@ -745,14 +750,14 @@ template <typename Solver>
 Extraction_output extract_core(const Mesh_arrays& input, const Extraction_options& given, Solver& solver,
                                const Progress& progress = Progress())
 {
+  double scale = effective_smoothing_scale(input, given.smoothing_scale);
   // Detail is the finest part of what the smoothing calls relief: a low-pass
   // at or beyond the smoothing's own cut-off would remove the relief itself.
-  const double smoothing_given_or_default = effective_smoothing_scale(input, given.smoothing_scale);
-  if(given.detail_scale > 0. && given.detail_scale >= smoothing_given_or_default)
+  if(given.detail_scale > 0. && given.detail_scale >= scale)
   {
     std::ostringstream reason;
     reason << std::setprecision(6) << "the detail scale (" << given.detail_scale
-           << ") must be smaller than the smoothing scale (" << smoothing_given_or_default
+           << ") must be smaller than the smoothing scale (" << scale
            << "): the low-pass would remove the relief with the detail";
     Extraction_output refused;
     refused.status.success = false;
@@ -766,7 +771,6 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   Stopwatch clock;
   const Sparse bilaplacian = internal::bilaplacian(input);
   const double build_seconds = clock.lap();
-  double scale = effective_smoothing_scale(input, opt.smoothing_scale);
   const double lowest_scale = 16. * input.mean_edge_length;
   const std::size_t used = input.number_of_used_vertices();
   // only a surface without boundary may be run again; the low-passed positions
