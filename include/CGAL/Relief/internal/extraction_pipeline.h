@@ -65,9 +65,6 @@ struct Detail_cache
   // a surface that may be run again at a lower smoothing scale needs them all
   bool keep_every_position = false;
 
-  /// Drops what a run with detail scale `scale` at the current smoothing scale
-  /// alone may use again: every other candidate (positions too unless
-  /// `keep_every_position`).
   /// Whether the smoothed normals at `smoothing_scale` of the surface low-passed at `scale` are kept.
   bool has_normals(double smoothing_scale, double scale) const
   {
@@ -83,6 +80,9 @@ struct Detail_cache
     normals[scale] = std::move(smoothed);
   }
 
+  /// Drops what a run with detail scale `scale` at the current smoothing scale
+  /// alone may use again: every other candidate (positions too unless
+  /// `keep_every_position`).
   void keep_only(double scale)
   {
     for(auto* kept : {&normals, &positions})
@@ -476,10 +476,10 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     {
       without_detail = input;
       without_detail.points.swap(filtered);
-      // a given detail scale has no finer run and a run at a lower smoothing
-      // scale smooths again: these normals are not kept
+      // the finer detail scale's run finds its normals in the search's cache
       if(opt.detail_scale > 0.)
-        out.status = smoothed_surface_normals(without_detail, smoothing_scale, solver, smoothed_normals, &bilaplacian);
+        out.status = cached_smoothed_normals(without_detail, opt.detail_scale, smoothing_scale, bilaplacian, solver,
+                                             cache, smoothed_normals);
       if(!out.status.success)
         return out;
     }
