@@ -401,6 +401,23 @@ TEST(ScanInput, ClosedSphereWithSixReliefsNeedsNoOption)
   }
 }
 
+TEST(ScanInput, TexturedAndNoisyClosedSpheres)
+{
+  // the smoothing refill alone sank the base under every relief (11.9% and
+  // 9.1% of the relief's height): it now fills the offset from the sphere
+  // fitted around each part of its region
+  for(const RS::Case& c : {scan_case(RS::Base::closed_sphere, RS::Shape::several, 0.15, true, 0.),
+                           scan_case(RS::Base::closed_sphere, RS::Shape::several, 0., false, 0.03)})
+  {
+    const Scan_quality q = run_scan_case(c);
+    EXPECT_GT(q.result.detail_scale, 0.) << c.label();
+    EXPECT_EQ(q.components.found, 6) << c.label();
+    EXPECT_EQ(q.components.spurious, 0) << c.label();
+    EXPECT_GE(q.iou, 0.95) << c.label();
+    EXPECT_LE(q.base_error, 0.05) << c.label();
+  }
+}
+
 TEST(ScanInput, NoReliefIsAValidAnswer)
 {
   for(const RS::Case& c : {scan_case(RS::Base::plane, RS::Shape::none, 0., false, 0.),

@@ -8,6 +8,7 @@
 #include <CGAL/Relief/reconstruct_base_surface.h>
 #include <CGAL/Relief/segment_relief.h>
 #include <CGAL/Relief/smooth_normals.h>
+#include <CGAL/Relief/internal/extraction_core.h>
 
 #include "synthetic/relief_metrics.h"
 #include "synthetic/synthetic_relief.h"
@@ -257,6 +258,76 @@ TEST(FillBaseSurface, RefusesARegionWithoutAnchor)
   const auto r = CGAL::Relief::fill_base_surface(sphere, all, CGAL::make_property_map(base));
   EXPECT_FALSE(r.success);
   EXPECT_FALSE(r.message.empty());
+}
+
+// The textured background's fill is corrected by the surface fitted around
+// the region: each model must reproduce its own shape, and the choice between
+// them must follow the points.
+TEST(LocalBaseModel, FitsSpheresPlanesAndSaddles)
+{
+  namespace RI = CGAL::Relief::internal;
+  using Vec3 = RI::Vec3;
+  // an annulus of points around a region, as the band around a relief
+  const auto annulus = [](const auto& surface, const auto& normal) {
+    std::vector<Vec3> points, normals;
+    for(int r = 0; r < 8; ++r)
+      for(int k = 0; k < 60; ++k)
+      {
+        const double radius = 0.3 + 0.03 * r, angle = 2. * 3.141592653589793 * (k + 0.5 * r) / 60.;
+        points.push_back(surface(radius * std::cos(angle), radius * std::sin(angle)));
+        normals.push_back(normal(points.back()));
+      }
+    return std::make_pair(points, normals);
+  };
+  const Vec3 center(0.2, -0.1, 0.4);
+  const double R = 1.3;
+  const auto on_sphere = [&](double x, double y) { return Vec3(center + Vec3(x, y, std::sqrt(R * R - x * x - y * y))); };
+  const auto sphere_normal = [&](const Vec3& p) { return Vec3((p - center).normalized()); };
+  const auto [sphere_points, sphere_normals] = annulus(on_sphere, sphere_normal);
+  const RI::Local_base_model sphere = RI::fit_local_base_model(sphere_points, sphere_normals);
+  ASSERT_TRUE(sphere.valid);
+  EXPECT_TRUE(sphere.use_sphere);
+  // a point above the cap's middle goes down onto the sphere, along its radius
+  const Vec3 above = center + 1.1 * R * Vec3(0.05, 0.02, 1.).normalized();
+  EXPECT_NEAR((sphere.project(above) - center).norm(), R, 1e-9);
+  EXPECT_NEAR((sphere.project(above) - center).normalized().dot((above - center).normalized()), 1., 1e-9);
+
+  // a height function over the plane of its mean normal, which is z here
+  const auto on_saddle = [](double x, double y) { return Vec3(x, y, 0.5 * x * y); };
+  const auto saddle_normal = [](const Vec3& p) { return Vec3(Vec3(-0.5 * p.y(), -0.5 * p.x(), 1.).normalized()); };
+  auto [saddle_points, saddle_normals] = annulus(on_saddle, saddle_normal);
+  const RI::Local_base_model saddle = RI::fit_local_base_model(saddle_points, saddle_normals);
+  ASSERT_TRUE(saddle.valid);
+  EXPECT_FALSE(saddle.use_sphere);
+  const auto off_saddle = [&](const Vec3& p) { return std::abs(p.z() - on_saddle(p.x(), p.y()).z()); };
+  EXPECT_LT(off_saddle(saddle.project(Vec3(0.1, 0.05, 0.3))), 1e-9);
+
+  // a relief's foot left in the band's inner ring (a tenth of the points,
+  // raised by 0.05) does not bend the fit: those points are dropped
+  for(std::size_t i = 0; i < saddle_points.size(); i += 10)
+    saddle_points[i].z() += 0.05;
+  const RI::Local_base_model robust = RI::fit_local_base_model(saddle_points, saddle_normals);
+  const RI::Local_base_model plain = RI::fit_local_base_model(saddle_points, saddle_normals, false);
+  const Vec3 middle(0.02, -0.03, 0.);
+  EXPECT_LT(off_saddle(robust.project(middle)), 1e-6);
+  EXPECT_GT(off_saddle(plain.project(middle)), 1e-3);
+
+  // a plane is a sphere of the algebraic family (a = 0), and a height function
+  const auto on_plane = [](double x, double y) { return Vec3(x, y, 0.3 * x - 0.2 * y + 1.); };
+  const auto plane_normal = [](const Vec3&) { return Vec3(Vec3(-0.3, 0.2, 1.).normalized()); };
+  const auto [plane_points, plane_normals] = annulus(on_plane, plane_normal);
+  const RI::Algebraic_sphere flat = RI::fit_algebraic_sphere(plane_points);
+  ASSERT_TRUE(flat.valid);
+  const Vec3 onto_flat = flat.project(Vec3(0.05, 0.05, 2.));
+  EXPECT_NEAR(onto_flat.z(), on_plane(onto_flat.x(), onto_flat.y()).z(), 1e-9);
+  const RI::Local_base_model plane = RI::fit_local_base_model(plane_points, plane_normals);
+  ASSERT_TRUE(plane.valid);
+  const Vec3 p = plane.project(Vec3(0.05, -0.02, 3.));
+  EXPECT_NEAR(p.z(), on_plane(p.x(), p.y()).z(), 1e-9);
+  // too few points give no model, and no model is used then
+  EXPECT_FALSE(RI::fit_local_base_model(std::vector<Vec3>(plane_points.begin(), plane_points.begin() + 4),
+                                        std::vector<Vec3>(plane_normals.begin(), plane_normals.begin() + 4))
+                 .valid);
 }
 
 TEST(ComputeReliefHeights, MatchTheTrueHeightsOverTheTrueBase)

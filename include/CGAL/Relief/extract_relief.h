@@ -102,7 +102,10 @@ struct Extraction_result : Segmentation_result
 /// of the background around it, heights and labels are recomputed, and the region grows
 /// where its rim still stands above the background's spread, until it stops changing.
 /// This makes the base follow the background instead of the smoothed relief, which the
-/// paper's chain alone cannot guarantee (see the user manual).
+/// paper's chain alone cannot guarantee (see the user manual). Once fine detail was
+/// removed (`detail_scale`), the refill smooths the background instead of pinning it, and
+/// fills the offset from a sphere or quadratic height function fitted to the background
+/// around each part of the region, so that a curved base does not sink under it.
 ///
 /// On a surface without boundary anchored on its background patch, where no relief stands out at the
 /// default `smoothing_scale`, the extraction is run again at lower scales (half an octave

@@ -16,8 +16,11 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -439,21 +442,17 @@ inline auto footprint_edges(const Mesh_arrays& m, const std::vector<Vec3>& offse
 /// a little inside a relief's foot only lifts the base by the foot's height
 /// there, while pinned tilted normals would bend the whole fill. The extraction
 /// grows its region with this variant and makes the final base with the other.
-/// With `data_weight` > 0 (positions only), the vertices outside the region
-/// are not pinned but drawn to `base` with that weight, as in eq. (1): the fill
-/// then also smooths the background, which is what a textured or noisy one
-/// needs (pinned, every bump of the texture at the region's rim would bend the
-/// fill). `fixed`, when given, replaces the border as the set that never moves.
+/// `fixed`, when given, replaces the border as the set that never moves (a
+/// textured or noisy background takes smoothing_fill_core() instead).
 ///
-/// Both fills solve the same system when there is no data weight: with
+/// Both fills solve the same system: with
 /// `filled_normals`, a position fill also solves for the normals (one
 /// factorization, six right-hand sides) and stores them, and a normal fill of
 /// the same region and input takes them from there instead of solving again.
 template <typename Solver>
 Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& region, std::vector<Vec3>& base,
                             Solver& solver, bool fill_positions = false, const Sparse* bilaplacian = nullptr,
-                            double data_weight = 0., const std::vector<char>* fixed = nullptr,
-                            Eigen::MatrixXd* filled_normals = nullptr)
+                            const std::vector<char>* fixed = nullptr, Eigen::MatrixXd* filled_normals = nullptr)
 {
   const std::size_t n = m.number_of_vertices();
   const std::vector<char>& never_moves = fixed != nullptr ? *fixed : m.on_border;
@@ -470,21 +469,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   if(fill_positions)
   {
     Eigen::MatrixXd X = to_matrix(base);
-    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
-    if(data_weight > 0.)
-    {
-      // the weights go to the free block as it is built: A may be the whole mesh's bilaplacian
-      std::vector<double> weight(n, 0.);
-      for(std::size_t i = 0; i < n; ++i)
-        if(pinned[i] && !never_moves[i] && m.valence(i) > 0)
-        {
-          pinned[i] = 0;
-          weight[i] = data_weight;
-          B.row(Eigen::Index(i)) = data_weight * X.row(Eigen::Index(i));
-        }
-      status = solve_pinned(A, B, pinned, X, solver, &weight);
-    }
-    else if(filled_normals != nullptr)
+    if(filled_normals != nullptr)
     {
       Eigen::MatrixXd Y(Eigen::Index(n), 6);
       Y << X, to_matrix(vertex_normals(m, base));
@@ -493,7 +478,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
       *filled_normals = Y.rightCols(3);
     }
     else
-      status = solve_pinned(A, B, pinned, X, solver);
+      status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, X, solver);
     if(status.success)
       base = to_points(X);
     return status;
@@ -548,6 +533,314 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   std::vector<Vec3> refilled = input;
   if(integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, refilled, solver).success)
     base.swap(refilled);
+  return status;
+}
+
+/// The zero set of a |y|^2 + b.y + c, y = (x - origin) / scale: a sphere, or a
+/// plane when a = 0, so that a flat background is one of its shapes.
+struct Algebraic_sphere
+{
+  Vec3 origin = Vec3::Zero();
+  double scale = 1.;
+  double a = 0., c = 0.;
+  Vec3 b = Vec3::Zero();
+  bool valid = false;
+
+  /// The point of the sphere nearest `x`, by Newton steps along the gradient
+  /// (radial on a sphere, constant on a plane); `x` itself when they fail.
+  Vec3 project(const Vec3& x) const
+  {
+    Vec3 y = (x - origin) / scale;
+    for(int step = 0; step < 8; ++step)
+    {
+      const Vec3 g = 2. * a * y + b;
+      const double gg = g.squaredNorm();
+      if(!(gg > 0.))
+        return x;
+      const double u = a * y.squaredNorm() + b.dot(y) + c;
+      y -= (u / gg) * g;
+      if(std::abs(u) < 1e-12 * std::sqrt(gg))
+        break;
+    }
+    const Vec3 p = origin + scale * y;
+    return std::isfinite(p.squaredNorm()) ? p : x;
+  }
+};
+
+/// Pratt's fit: the algebraic distances squared summed over `points`, under
+/// |b|^2 - 4ac = 1, which the plane (a = 0) meets as well as any sphere.
+inline Algebraic_sphere fit_algebraic_sphere(const std::vector<Vec3>& points)
+{
+  Algebraic_sphere s;
+  if(points.size() < 5)
+    return s;
+  for(const Vec3& p : points)
+    s.origin += p;
+  s.origin /= double(points.size());
+  double spread = 0.;
+  for(const Vec3& p : points)
+    spread += (p - s.origin).squaredNorm();
+  s.scale = std::sqrt(spread / double(points.size()));
+  if(!(s.scale > 0.))
+    return s;
+  Eigen::Matrix<double, 5, 5> M = Eigen::Matrix<double, 5, 5>::Zero();
+  for(const Vec3& p : points)
+  {
+    const Vec3 y = (p - s.origin) / s.scale;
+    Eigen::Matrix<double, 5, 1> z;
+    z << y.squaredNorm(), y.x(), y.y(), y.z(), 1.;
+    M += z * z.transpose();
+  }
+  // an exact fit makes M singular: its null vector is the answer
+  M += 1e-12 * M.trace() * Eigen::Matrix<double, 5, 5>::Identity();
+  Eigen::Matrix<double, 5, 5> N = Eigen::Matrix<double, 5, 5>::Zero();
+  N(1, 1) = N(2, 2) = N(3, 3) = 1.;
+  N(0, 4) = N(4, 0) = -2.;
+  // M v = eta N v with the least positive eta: with M = L L^T and v = L^-T w,
+  // the largest eigenvalue of the symmetric L^-1 N L^-T
+  const Eigen::LLT<Eigen::Matrix<double, 5, 5> > llt(M);
+  if(llt.info() != Eigen::Success)
+    return s;
+  const Eigen::Matrix<double, 5, 5> L = llt.matrixL();
+  const Eigen::Matrix<double, 5, 5> Linv = L.inverse();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 5, 5> > eigen(Linv * N * Linv.transpose());
+  if(eigen.info() != Eigen::Success || !(eigen.eigenvalues()(4) > 0.))
+    return s;
+  const Eigen::Matrix<double, 5, 1> v = Linv.transpose() * eigen.eigenvectors().col(4);
+  s.a = v(0);
+  s.b = Vec3(v(1), v(2), v(3));
+  s.c = v(4);
+  s.valid = s.b.squaredNorm() - 4. * s.a * s.c > 0. && std::isfinite(s.a + s.c + s.b.squaredNorm());
+  return s;
+}
+
+/// A quadratic height function over a plane, z = c0 + c1 x + c2 y + c3 x^2 +
+/// c4 xy + c5 y^2 in the frame (origin; u, v, w): a paraboloid, a parabolic
+/// cylinder or a saddle, which a sphere cannot follow.
+struct Height_quadric
+{
+  Vec3 origin = Vec3::Zero(), u = Vec3::UnitX(), v = Vec3::UnitY(), w = Vec3::UnitZ();
+  double scale = 1.;
+  Eigen::Matrix<double, 6, 1> c = Eigen::Matrix<double, 6, 1>::Zero();
+  bool valid = false;
+
+  double height(double x, double y) const
+  {
+    return c(0) + c(1) * x + c(2) * y + c(3) * x * x + c(4) * x * y + c(5) * y * y;
+  }
+  /// The point of the surface above or below `p`.
+  Vec3 project(const Vec3& p) const
+  {
+    const Vec3 d = (p - origin) / scale;
+    const double x = d.dot(u), y = d.dot(v);
+    return origin + scale * (x * u + y * v + height(x, y) * w);
+  }
+  double distance(const Vec3& p) const { return (p - project(p)).norm(); }
+};
+
+/// The height function fitted to `points` by least squares over the plane of
+/// their mean normal `normal`; not valid where the points do not form a graph
+/// over it (a normal at more than 75 degrees from it).
+inline Height_quadric fit_height_quadric(const std::vector<Vec3>& points, const std::vector<Vec3>& normals)
+{
+  Height_quadric q;
+  if(points.size() < 6 || normals.size() != points.size())
+    return q;
+  Vec3 mean_normal = Vec3::Zero();
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    q.origin += points[i];
+    mean_normal += normals[i];
+  }
+  q.origin /= double(points.size());
+  if(!(mean_normal.norm() > 0.))
+    return q;
+  q.w = mean_normal.normalized();
+  for(const Vec3& n : normals)
+    if(n.dot(q.w) < 0.25 * n.norm())
+      return q;
+  q.u = q.w.unitOrthogonal();
+  q.v = q.w.cross(q.u);
+  double spread = 0.;
+  for(const Vec3& p : points)
+    spread += (p - q.origin).squaredNorm();
+  q.scale = std::sqrt(spread / double(points.size()));
+  if(!(q.scale > 0.))
+    return q;
+  Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> r = Eigen::Matrix<double, 6, 1>::Zero();
+  for(const Vec3& p : points)
+  {
+    const Vec3 d = (p - q.origin) / q.scale;
+    const double x = d.dot(q.u), y = d.dot(q.v);
+    Eigen::Matrix<double, 6, 1> z;
+    z << 1., x, y, x * x, x * y, y * y;
+    M += z * z.transpose();
+    r += d.dot(q.w) * z;
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6> > ldlt(M);
+  if(ldlt.info() != Eigen::Success)
+    return q;
+  q.c = ldlt.solve(r);
+  q.valid = std::isfinite(q.c.squaredNorm());
+  return q;
+}
+
+/// The surface a background is taken to follow around a part of the fill's
+/// region: the sphere (or plane) or the quadratic height function that lies
+/// nearer the points in the RMS.
+struct Local_base_model
+{
+  Algebraic_sphere sphere;
+  Height_quadric quadric;
+  bool use_sphere = false, valid = false;
+  Vec3 project(const Vec3& p) const { return use_sphere ? sphere.project(p) : quadric.project(p); }
+};
+
+inline Local_base_model fit_local_base_model(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
+                                             bool robust = true)
+{
+  Local_base_model model;
+  model.sphere = fit_algebraic_sphere(points);
+  model.quadric = fit_height_quadric(points, normals);
+  model.valid = model.sphere.valid || model.quadric.valid;
+  if(!model.valid)
+    return model;
+  std::vector<double> sphere_distance(points.size(), std::numeric_limits<double>::infinity());
+  std::vector<double> quadric_distance = sphere_distance;
+  double sphere_error = 0., quadric_error = 0.;
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    if(model.sphere.valid)
+      sphere_distance[i] = (points[i] - model.sphere.project(points[i])).norm();
+    if(model.quadric.valid)
+      quadric_distance[i] = model.quadric.distance(points[i]);
+    sphere_error += sphere_distance[i] * sphere_distance[i];
+    quadric_error += quadric_distance[i] * quadric_distance[i];
+  }
+  model.use_sphere = sphere_error < quadric_error;
+  if(!robust)
+    return model;
+  // The band's inner rings may still hold a relief's foot, which would bend
+  // the fit: points more than 3 robust deviations off the chosen model go.
+  const std::vector<double>& distance = model.use_sphere ? sphere_distance : quadric_distance;
+  std::vector<double> sorted = distance;
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+  const double limit = 3. * 1.4826 * sorted[sorted.size() / 2];
+  std::vector<Vec3> kept_points, kept_normals;
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(distance[i] <= limit)
+    {
+      kept_points.push_back(points[i]);
+      kept_normals.push_back(normals[i]);
+    }
+  if(kept_points.size() == points.size() || 2 * kept_points.size() < points.size())
+    return model;
+  const Local_base_model refit = fit_local_base_model(kept_points, kept_normals, false);
+  return refit.valid ? refit : model;
+}
+
+/// The fill of a textured or noisy background: the vertices outside `region`
+/// are not pinned but drawn to `base` with `data_weight`, as in eq. (1), so
+/// that the fill also smooths the background (pinned, every bump of a texture
+/// at the region's rim would bend it); `fixed` never moves.
+///
+/// Under the region the fill continues the background by a biharmonic
+/// surface, which sinks under a curved base: a sphere's positions are not
+/// biharmonic (a cap of 0.6 radian of the unit sphere sank by 0.0165 RMS at
+/// 10,000 vertices, a fifth of the relief's height). So what is filled is the
+/// offset from a surface fitted to the input around each connected part of
+/// the region, within `band_rings` rings of it (fit_local_base_model()):
+/// base = F(x) + S - F(S), F the fill and S the input projected onto that
+/// surface. F(S) sinks as F(x) does, so the difference restores the fitted
+/// surface's bend, and what F still smooths is the texture about it. The
+/// correction fades out across the band's outer half; both fills take one
+/// factorization.
+template <typename Solver>
+Solve_status smoothing_fill_core(const Mesh_arrays& m, const std::vector<char>& region, std::vector<Vec3>& base,
+                                 Solver& solver, const Sparse& bilaplacian, double data_weight,
+                                 const std::vector<char>& fixed, int band_rings)
+{
+  const std::size_t n = m.number_of_vertices();
+  std::vector<char> pinned = pinned_outside(m, region, fixed);
+  if(!every_free_component_is_anchored(m, pinned))
+  {
+    Solve_status refused;
+    refused.success = false;
+    refused.reason = "the region to fill covers a whole connected component: nothing anchors the base there";
+    return refused;
+  }
+  int parts = 0;
+  const std::vector<int> part = connected_components(m, region, &parts);
+  // every vertex within the band goes to the part that reaches it first
+  std::vector<int> owner = part, distance(n, -1);
+  std::vector<std::size_t> front;
+  for(std::size_t i = 0; i < n; ++i)
+    if(part[i] > 0)
+    {
+      distance[i] = 0;
+      front.push_back(i);
+    }
+  for(int r = 1; r <= band_rings && !front.empty(); ++r)
+  {
+    std::vector<std::size_t> next;
+    for(std::size_t i : front)
+      for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+      {
+        const std::size_t j = m.ring[k];
+        if(distance[j] < 0)
+        {
+          distance[j] = r;
+          owner[j] = owner[i];
+          next.push_back(j);
+        }
+      }
+    front.swap(next);
+  }
+  std::vector<std::vector<Vec3> > band(std::size_t(parts) + 1), band_normals(band.size());
+  const std::vector<Vec3> normals = vertex_normals(m, base);
+  for(std::size_t i = 0; i < n; ++i)
+    if(distance[i] > 0 && m.valence(i) > 0)
+    {
+      band[std::size_t(owner[i])].push_back(base[i]);
+      band_normals[std::size_t(owner[i])].push_back(normals[i]);
+    }
+  std::vector<Local_base_model> model(std::size_t(parts) + 1);
+  for(int p = 1; p <= parts; ++p)
+    model[std::size_t(p)] = fit_local_base_model(band[std::size_t(p)], band_normals[std::size_t(p)]);
+
+  Eigen::MatrixXd X(Eigen::Index(n), 6), B = Eigen::MatrixXd::Zero(Eigen::Index(n), 6);
+  std::vector<double> fade(n, 0.);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const Vec3 x = base[i];
+    Vec3 on_model = x;
+    if(distance[i] >= 0 && model[std::size_t(owner[i])].valid)
+    {
+      on_model = model[std::size_t(owner[i])].project(x);
+      const double outer = 2. * double(distance[i]) / double(std::max(band_rings, 1)) - 1.;
+      fade[i] = std::min(1., std::max(0., 1. - outer));
+    }
+    X.row(Eigen::Index(i)) << x.transpose(), on_model.transpose();
+  }
+  std::vector<double> weight(n, 0.);
+  for(std::size_t i = 0; i < n; ++i)
+    if(pinned[i] && !fixed[i] && m.valence(i) > 0)
+    {
+      pinned[i] = 0;
+      weight[i] = data_weight;
+      B.row(Eigen::Index(i)) = data_weight * X.row(Eigen::Index(i));
+    }
+  const Eigen::MatrixXd given = X;
+  const Solve_status status = solve_pinned(bilaplacian, B, pinned, X, solver, &weight);
+  if(!status.success)
+    return status;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const Eigen::Index r = Eigen::Index(i);
+    const Eigen::RowVector3d correction = given.block(r, 3, 1, 3) - X.block(r, 3, 1, 3);
+    base[i] = (X.block(r, 0, 1, 3) + fade[i] * correction).transpose();
+  }
   return status;
 }
 

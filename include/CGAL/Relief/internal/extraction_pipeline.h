@@ -592,6 +592,9 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // 1% in the base.
   const bool smooth_fill = out.detail_scale > 0.;
   const double data_weight = smooth_fill ? std::pow(pi * input.mean_edge_length / (2. * out.detail_scale), 4) : 0.;
+  // the surface that the background follows around the region is fitted
+  // within the fill's cut-off (twice the detail scale) of it
+  const int band_rings = smooth_fill ? std::max(1, int(std::ceil(2. * out.detail_scale / input.mean_edge_length))) : 0;
   // the normals filled with the positions of the last round, while its region stands
   Eigen::MatrixXd filled_normals;
   for(int round = 0; round < opt.refinement_iterations; ++round)
@@ -599,8 +602,9 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     if(round + 1 >= opt.refinement_iterations)
       final_round = true;
     std::vector<Vec3> base = input.points;
-    Solve_status s = fill_base_core(input, region, base, solver, !final_round || smooth_fill, &bilaplacian,
-                                    data_weight, &fixed, smooth_fill ? nullptr : &filled_normals);
+    const Solve_status s =
+      smooth_fill ? smoothing_fill_core(input, region, base, solver, bilaplacian, data_weight, fixed, band_rings)
+                  : fill_base_core(input, region, base, solver, !final_round, &bilaplacian, &fixed, &filled_normals);
     if(!s.success)
     {
       out.status = s;
