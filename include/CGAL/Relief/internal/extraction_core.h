@@ -536,6 +536,16 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   return status;
 }
 
+/// The fits work in coordinates centred on the points and scaled by this, so
+/// that their matrices are well conditioned whatever the units.
+inline double rms_distance(const std::vector<Vec3>& points, const Vec3& origin)
+{
+  double sum = 0.;
+  for(const Vec3& p : points)
+    sum += (p - origin).squaredNorm();
+  return points.empty() ? 0. : std::sqrt(sum / double(points.size()));
+}
+
 /// The zero set of a |y|^2 + b.y + c, y = (x - origin) / scale: a sphere, or a
 /// plane when a = 0, so that a flat background is one of its shapes.
 struct Algebraic_sphere
@@ -577,10 +587,7 @@ inline Algebraic_sphere fit_algebraic_sphere(const std::vector<Vec3>& points)
   for(const Vec3& p : points)
     s.origin += p;
   s.origin /= double(points.size());
-  double spread = 0.;
-  for(const Vec3& p : points)
-    spread += (p - s.origin).squaredNorm();
-  s.scale = std::sqrt(spread / double(points.size()));
+  s.scale = rms_distance(points, s.origin);
   if(!(s.scale > 0.))
     return s;
   Eigen::Matrix<double, 5, 5> M = Eigen::Matrix<double, 5, 5>::Zero();
@@ -661,10 +668,7 @@ inline Height_quadric fit_height_quadric(const std::vector<Vec3>& points, const 
       return q;
   q.u = q.w.unitOrthogonal();
   q.v = q.w.cross(q.u);
-  double spread = 0.;
-  for(const Vec3& p : points)
-    spread += (p - q.origin).squaredNorm();
-  q.scale = std::sqrt(spread / double(points.size()));
+  q.scale = rms_distance(points, q.origin);
   if(!(q.scale > 0.))
     return q;
   Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
