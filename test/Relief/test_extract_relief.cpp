@@ -357,10 +357,40 @@ TEST(ScanInput, DetailScaleAtTheSmoothingScaleIsRefused)
   EXPECT_FALSE(at.success);
   EXPECT_NE(at.message.find("detail scale (0.5) must be smaller than the smoothing scale (0.5)"), std::string::npos)
     << at.message;
-  const auto below = CGAL::Relief::extract_relief(g.mesh, RP::smoothing_scale(0.5, RP::detail_scale(0.1)));
+  const auto below = CGAL::Relief::extract_relief(g.mesh, RP::smoothing_scale(0.5, RP::detail_scale(0.2)));
   ASSERT_TRUE(below.success) << below.message;
-  EXPECT_EQ(below.detail_scale, 0.1);
+  EXPECT_EQ(below.detail_scale, 0.2);
   EXPECT_EQ(below.smoothing_scale, 0.5);
+}
+
+TEST(ScanInput, ScalesTheMeshCannotCarryAreRefused)
+{
+  // below two edge lengths nothing is filtered; far above, eq. (1)'s data
+  // weight vanishes in double precision: both are refused with the reason
+  // instead of a singular factorization
+  const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::plane, RS::Shape::disc, false, 30));
+  for(double tiny : {1e-300, 1e-5})
+  {
+    const auto smoothing = CGAL::Relief::extract_relief(g.mesh, RP::smoothing_scale(tiny));
+    EXPECT_FALSE(smoothing.success);
+    EXPECT_NE(smoothing.message.find("the smoothing scale ("), std::string::npos) << smoothing.message;
+    EXPECT_NE(smoothing.message.find("below two mean edge lengths"), std::string::npos) << smoothing.message;
+    const auto detail = CGAL::Relief::extract_relief(g.mesh, RP::detail_scale(tiny));
+    EXPECT_FALSE(detail.success);
+    EXPECT_NE(detail.message.find("the detail scale"), std::string::npos) << detail.message;
+    EXPECT_NE(detail.message.find("below two mean edge lengths"), std::string::npos) << detail.message;
+  }
+  const auto huge = CGAL::Relief::extract_relief(g.mesh, RP::smoothing_scale(1e300));
+  EXPECT_FALSE(huge.success);
+  EXPECT_NE(huge.message.find("would vanish in double precision"), std::string::npos) << huge.message;
+  // the stage on its own refuses the same
+  Mesh mesh = g.mesh;
+  auto normals = mesh.add_property_map<Mesh::Vertex_index, RS::Vector>("v:smoothed_normal").first;
+  const auto stage = CGAL::Relief::smooth_normals(mesh, normals, RP::smoothing_scale(1e-300));
+  EXPECT_FALSE(stage.success);
+  EXPECT_NE(stage.message.find("below two mean edge lengths"), std::string::npos) << stage.message;
+  // 0, which removes no detail, is not a scale to refuse
+  EXPECT_TRUE(CGAL::Relief::extract_relief(g.mesh, RP::detail_scale(0.)).success);
 }
 
 TEST(ScanInput, SeveralReliefsGetOneComponentEach)

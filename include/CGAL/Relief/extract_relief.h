@@ -130,7 +130,8 @@ struct Extraction_result : Segmentation_result
 ///   \cgalParamNBegin{detail_scale}
 ///     \cgalParamDescription{wavelength, in input units, below which shapes are texture or noise:
 ///       removed before the base is sought (the heights are still measured on the input);
-///       0 removes nothing; it must be smaller than the smoothing scale (the extraction fails otherwise,
+///       0 removes nothing; otherwise it must be at least two mean edge lengths (a finer low-pass removes
+///       nothing) and smaller than the smoothing scale (the extraction fails otherwise,
 ///       since the low-pass would remove the relief with the detail)}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{automatic: the smallest of 0, 2, 4, 6, 8, 12 and 16 mean edge lengths (on a mesh

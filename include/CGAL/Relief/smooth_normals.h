@@ -49,7 +49,9 @@ struct Normal_smoothing_result : Stage_result
 ///   \cgalParamNBegin{smoothing_scale}
 ///     \cgalParamDescription{lateral size below which a shape is detail to smooth away (eq. (1) cut-off wavelength)}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{half the bounding-box diagonal, since the relief does not reach the boundary}
+///     \cgalParamDefault{half the bounding-box diagonal, since the relief does not reach the boundary;
+///       a given scale must lie between two mean edge lengths and pi 8192 of them (what the mesh and
+///       double precision can filter), else the call fails with a message}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{reliable_normal_cosine}
 ///     \cgalParamDescription{a vertex is reliable when the cosine between its normal before and after smoothing is at least this}
@@ -73,7 +75,7 @@ struct Normal_smoothing_result : Stage_result
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
-/// @return success, or the reason of failure (no reliable normal anchors part of the mesh, a failed factorization)
+/// @return success, or the reason of failure (a smoothing scale out of range, no reliable normal anchors part of the mesh, a failed factorization)
 /// @see `reconstruct_base_surface()`
 template <typename TriangleMesh, typename VertexNormalMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -94,8 +96,15 @@ Normal_smoothing_result smooth_normals(const TriangleMesh& tmesh, VertexNormalMa
     return result;
   }
   auto solver = internal::get_solver(np);
-  result.smoothing_scale = internal::effective_smoothing_scale(
-    ctx.arrays, choose_parameter(get_parameter(np, internal_np::smoothing_scale), 0.));
+  const double given_scale = choose_parameter(get_parameter(np, internal_np::smoothing_scale), 0.);
+  if(given_scale > 0.)
+    result.message = internal::scale_out_of_range(ctx.arrays, given_scale, "smoothing scale");
+  if(!result.message.empty())
+  {
+    result.success = false;
+    return result;
+  }
+  result.smoothing_scale = internal::effective_smoothing_scale(ctx.arrays, given_scale);
   internal::Normal_smoothing_output out = internal::smooth_normals_core(
     ctx.arrays, result.smoothing_scale, choose_parameter(get_parameter(np, internal_np::reliable_normal_cosine), 0.99),
     internal::rings_spanning_width(ctx.arrays, choose_parameter(get_parameter(np, internal_np::reliable_erosion_rings), -1)),

@@ -22,7 +22,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -54,6 +56,25 @@ inline double effective_smoothing_scale(const Mesh_arrays& m, double requested)
     if(m.valence(i) > 0)
       used.push_back(m.points[i]);
   return 0.5 * bounding_box_diagonal(used);
+}
+
+/// Why a given cut-off wavelength `scale` (named `what` in the message) is one
+/// that the mesh cannot carry, or an empty string: below two mean edge lengths,
+/// the shortest wavelength a sampling holds, a low-pass leaves everything as it
+/// is; above pi h 2^13 the data weight (pi h / scale)^4 of eq. (1) falls below
+/// 2^-52, the resolution of a double next to the bilaplacian's entries.
+inline std::string scale_out_of_range(const Mesh_arrays& m, double scale, const std::string& what)
+{
+  const double lowest = 2. * m.mean_edge_length, highest = pi * m.mean_edge_length * 8192.;
+  std::ostringstream reason;
+  reason << std::setprecision(6);
+  if(scale < lowest)
+    reason << "the " << what << " (" << scale << ") is below two mean edge lengths (" << lowest
+           << "), the shortest wavelength the mesh carries: there is nothing to filter below it";
+  else if(scale > highest)
+    reason << "the " << what << " (" << scale << ") is above pi 8192 mean edge lengths (" << highest
+           << "): the smoothing's data weight would vanish in double precision";
+  return reason.str();
 }
 
 /// The sampling the defaults were set at: 200 mean edge lengths along the

@@ -755,17 +755,26 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
                                const Progress& progress = Progress())
 {
   double scale = effective_smoothing_scale(input, given.smoothing_scale);
+  std::string out_of_range;
+  if(given.smoothing_scale > 0.)
+    out_of_range = scale_out_of_range(input, given.smoothing_scale, "smoothing scale");
+  if(out_of_range.empty() && given.detail_scale > 0.)
+    out_of_range = scale_out_of_range(input, given.detail_scale, "detail scale");
   // Detail is the finest part of what the smoothing calls relief: a low-pass
   // at or beyond the smoothing's own cut-off would remove the relief itself.
-  if(given.detail_scale > 0. && given.detail_scale >= scale)
+  if(out_of_range.empty() && given.detail_scale > 0. && given.detail_scale >= scale)
   {
     std::ostringstream reason;
     reason << std::setprecision(6) << "the detail scale (" << given.detail_scale
            << ") must be smaller than the smoothing scale (" << scale
            << "): the low-pass would remove the relief with the detail";
+    out_of_range = reason.str();
+  }
+  if(!out_of_range.empty())
+  {
     Extraction_output refused;
     refused.status.success = false;
-    refused.status.reason = reason.str();
+    refused.status.reason = out_of_range;
     return refused;
   }
   Extraction_options opt = given;
