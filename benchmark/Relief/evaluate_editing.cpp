@@ -3,8 +3,11 @@
 //
 // Quality of relief editing (Section 4.1) on the synthetic suite: every base of
 // plane, cylinder, sphere, saddle with every relief of disc, ring, strokes, domes,
-// translated, rotated and scaled. Prints a Markdown table and a summary against
-// the targets; exit 1 when a target is missed.
+// translated, rotated (the exact turn, and the turn that keeps edge lengths) and
+// scaled. Prints a Markdown table and, per edit, the targets it misses; exit 1
+// when an edit misses one, except the two a turn cannot meet together: the exact
+// turn's edge SD and the length-keeping turn's exact error (see the manual).
+
 //
 //   evaluate_editing [--resolution N] [--filter TEXT] [--iterations K] [--true-base] [--save DIR]
 
@@ -54,7 +57,9 @@ int main(int argc, char** argv)
   }
   std::printf("| case | edit | moved vertices | steps | edge SD | exact edit's edge SD | angle RMS (deg) | height err | vacated | exact err | valid | move ms | compose ms |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  Totals totals[3];
+  const RS::Edit_operation operations[] = {RS::Edit_operation::translate, RS::Edit_operation::rotate,
+                                           RS::Edit_operation::rotate_keeping_lengths, RS::Edit_operation::scale};
+  Totals totals[4];
   const RS::Base bases[] = {RS::Base::plane, RS::Base::cylinder, RS::Base::sphere, RS::Base::saddle};
   const RS::Shape shapes[] = {RS::Shape::disc, RS::Shape::ring, RS::Shape::strokes, RS::Shape::domes};
   for(RS::Base b : bases)
@@ -72,7 +77,7 @@ int main(int argc, char** argv)
         relief_map[v] = e.is_relief[v.idx()];
         base_map[v] = true_base ? e.true_base[v.idx()] : e.base[v.idx()];
       }
-      for(RS::Edit_operation op : {RS::Edit_operation::translate, RS::Edit_operation::rotate, RS::Edit_operation::scale})
+      for(RS::Edit_operation op : operations)
       {
         CGAL::Relief::Relief_editor<RS::Mesh> editor(
           labelled, relief_map, RP::constraint_iterations(iterations, RP::base_point_map(base_map)));
@@ -87,8 +92,8 @@ int main(int argc, char** argv)
         }
         else if(op == RS::Edit_operation::translate)
           moved = editor.translate(e.handle, target);
-        else if(op == RS::Edit_operation::rotate)
-          moved = editor.rotate(e.handle, e.angle);
+        else if(op == RS::Edit_operation::rotate || op == RS::Edit_operation::rotate_keeping_lengths)
+          moved = editor.rotate(e.handle, e.angle, op == RS::Edit_operation::rotate_keeping_lengths);
         else
           moved = editor.scale(e.handle, e.factor);
         RS::Mesh out;
@@ -117,7 +122,7 @@ int main(int argc, char** argv)
             du = ut - u0;
             dv = vt - v0;
           }
-          else if(op == RS::Edit_operation::rotate)
+          else if(op == RS::Edit_operation::rotate || op == RS::Edit_operation::rotate_keeping_lengths)
             angle = e.angle;
           else
             factor = e.factor;
@@ -187,16 +192,31 @@ int main(int argc, char** argv)
   std::printf("\n| edit | runs | failed | valid | max edge SD | max angle RMS | max height err | max vacated | max exact err (plane, cylinder) | max edge SD of the exact edit |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   bool all_met = true;
-  for(int op = 0; op < 3; ++op)
+  std::string verdicts;
+  for(int op = 0; op < 4; ++op)
   {
     const Totals& t = totals[op];
-    std::printf("| %s | %d | %d | %d | %.4f | %.2f | %.2f%% | %.2f%% | %.2f%% | %.4f |\n",
-                RS::name(RS::Edit_operation(op)).c_str(), t.runs, t.failed, t.valid, t.sd, t.angle, 100. * t.height,
-                100. * t.vacated, 100. * t.exact, t.exact_sd);
-    all_met = all_met && t.failed == 0 && t.valid == t.runs && t.sd <= 0.01 && t.height <= 0.02 && t.vacated <= 0.02 &&
-              t.exact <= 0.02;
+    const auto kind = RS::Edit_operation(op);
+    std::printf("| %s | %d | %d | %d | %.4f | %.2f | %.2f%% | %.2f%% | %.2f%% | %.4f |\n", RS::name(kind).c_str(), t.runs,
+                t.failed, t.valid, t.sd, t.angle, 100. * t.height, 100. * t.vacated, 100. * t.exact, t.exact_sd);
+    if(t.runs == 0)
+      continue;
+    std::string missed, waived;
+    const bool sd_waived = kind == RS::Edit_operation::rotate, exact_waived = kind == RS::Edit_operation::rotate_keeping_lengths;
+    auto check = [&](bool met, const char* what, bool may_miss) {
+      std::string& list = may_miss ? waived : missed;
+      if(!met)
+        list += std::string(list.empty() ? "" : ", ") + what;
+      all_met = all_met && (met || may_miss);
+    };
+    check(t.failed == 0 && t.valid == t.runs, "all valid", false);
+    check(t.sd <= 0.01, "edge SD <= 0.01", sd_waived);
+    check(t.height <= 0.02 && t.vacated <= 0.02, "height and vacated <= 2%", false);
+    check(t.exact <= 0.02, "exact <= 2%", exact_waived);
+    verdicts += "  " + RS::name(kind) + ": " + (missed.empty() ? "met" : "NOT met: " + missed) +
+                (waived.empty() ? "" : " (misses " + waived + ", which it is not held to)") + "\n";
   }
-  std::printf("\ntargets (edge SD <= 0.01, height and vacated <= 2%%, exact <= 2%%, all valid): %s\n",
-              all_met ? "met" : "NOT met");
+  std::printf("\ntargets (edge SD <= 0.01, height and vacated <= 2%%, exact <= 2%%, all valid; the exact turn is\n"
+              "not held to the edge SD, the length-keeping turn not to the exact error):\n%s", verdicts.c_str());
   return all_met ? 0 : 1;
 }

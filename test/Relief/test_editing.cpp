@@ -118,6 +118,47 @@ TEST(Editing, RotationAndScalingOnACylinderKeepTheShape)
   }
 }
 
+// On a saddle the exact turn (every height kept) stretches the edges above the base
+// by height times the difference of the principal curvatures; the length-keeping
+// turn must not, and on a plane it must be the rigid turn itself.
+TEST(Editing, TurningCanKeepTheEdgeLengths)
+{
+  const double angle = M_PI / 6.;
+  auto turned = [&](const Labelled& l, bool keep_lengths, Mesh& m, CGAL::Relief::Relief_distortion& d) {
+    m = l.mesh;
+    auto relief = m.property_map<V, bool>("v:relief").first;
+    auto base = m.property_map<V, RS::Point>("v:base").first;
+    const auto r = CGAL::Relief::rotate_relief(m, relief, l.e.handle, angle,
+                                               RP::keep_edge_lengths(keep_lengths, RP::base_point_map(base)));
+    ASSERT_TRUE(r.success) << r.message;
+    d = CGAL::Relief::measure_relief_distortion(l.mesh, m, r.source, l.relief, RP::base_point_map(l.base));
+  };
+  {
+    const Labelled l(RS::Base::saddle, RS::Shape::disc);
+    Mesh rigid, kept;
+    CGAL::Relief::Relief_distortion rigid_d, kept_d;
+    turned(l, false, rigid, rigid_d);
+    turned(l, true, kept, kept_d);
+    EXPECT_TRUE(kept_d.valid());
+    EXPECT_GT(rigid_d.edge_length_ratio_sd, 0.015);
+    EXPECT_LT(kept_d.edge_length_ratio_sd, 0.01);
+    EXPECT_LT(kept_d.edge_length_ratio_sd, 0.5 * rigid_d.edge_length_ratio_sd);
+    EXPECT_LT(kept_d.height_error, 0.02);
+  }
+  {
+    const Labelled l(RS::Base::plane, RS::Shape::ring);
+    Mesh rigid, kept;
+    CGAL::Relief::Relief_distortion rigid_d, kept_d;
+    turned(l, false, rigid, rigid_d);
+    turned(l, true, kept, kept_d);
+    ASSERT_EQ(rigid.number_of_vertices(), kept.number_of_vertices());
+    double apart = 0.;
+    for(auto v : rigid.vertices())
+      apart = std::max(apart, std::sqrt(CGAL::squared_distance(rigid.point(v), kept.point(v))));
+    EXPECT_LT(apart, 1e-7); // the parameter square is [-1, 1]^2
+  }
+}
+
 TEST(Editing, ScalingCanKeepTheHeights)
 {
   const Labelled l(RS::Base::sphere, RS::Shape::disc);

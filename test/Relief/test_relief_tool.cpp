@@ -477,6 +477,39 @@ TEST_F(Tool, RotateAndScaleExtractFirst)
   EXPECT_TRUE(fs::exists(p("s.obj")));
 }
 
+TEST_F(Tool, RotateCanKeepTheEdgeLengths)
+{
+  const std::string in = generate("--base saddle --shape disc", "in.off");
+  ASSERT_EQ(run("extract " + in + " --labels " + p("l.txt") + " --quiet").code, 0);
+  const auto labels = lines(p("l.txt"));
+  const auto truth = lines(in + ".truth");
+  // the relief vertex nearest the middle of the disc's row range
+  std::size_t centre = 0;
+  for(std::size_t k = 0; k < 50 && centre == 0; ++k)
+    if(labels[1275 + k] == "1")
+      centre = 1275 + k;
+  ASSERT_GT(centre, 0u);
+  auto sd = [&](const std::string& extra) {
+    const Outcome r = run("rotate " + in + " --center " + std::to_string(centre) + " --angle 30" + extra + " -o " +
+                          p("r.off") + " --labels " + p("l.txt") + " --correspondence " + p("c.txt") + " --quiet");
+    EXPECT_EQ(r.code, 0) << r.err;
+    const Outcome m = run("distortion " + in + " " + p("r.off") + " --correspondence " + p("c.txt") + " --labels " +
+                          p("l.txt"));
+    EXPECT_EQ(m.code, 0) << m.err;
+    const std::string json = slurp(p("stdout.txt"));
+    EXPECT_NE(json.find("\"valid\": true"), std::string::npos) << json;
+    const auto at = json.find("\"edge_length_ratio_sd\": ");
+    return at == std::string::npos ? 1. : std::stod(json.substr(at + 24));
+  };
+  const double rigid = sd(""), kept = sd(" --keep-lengths");
+  EXPECT_LT(kept, 0.7 * rigid) << rigid << " " << kept;
+  // the option belongs to the turn
+  EXPECT_EQ(run("scale " + in + " --center " + std::to_string(centre) + " --factor 0.8 --keep-lengths -o " + p("s.off"))
+              .code,
+            1);
+  EXPECT_FALSE(fs::exists(p("s.off")));
+}
+
 TEST_F(Tool, EditErrorsExitThreeAndWriteNothing)
 {
   const std::string in = generate("--base plane --shape disc", "in.off");

@@ -20,11 +20,18 @@
 
 namespace Relief_synthetic {
 
-enum class Edit_operation { translate, rotate, scale };
+/// `rotate_keeping_lengths` is the turn with `keep_edge_lengths(true)`.
+enum class Edit_operation { translate, rotate, rotate_keeping_lengths, scale };
 
 inline std::string name(Edit_operation op)
 {
-  return op == Edit_operation::translate ? "translate" : (op == Edit_operation::rotate ? "rotate" : "scale");
+  switch(op)
+  {
+  case Edit_operation::translate: return "translate";
+  case Edit_operation::rotate: return "rotate";
+  case Edit_operation::rotate_keeping_lengths: return "rotate, lengths kept";
+  default: return "scale";
+  }
 }
 
 /// A relief mesh ready to edit: extracted labels and base, a handle (the relief

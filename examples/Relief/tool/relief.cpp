@@ -464,7 +464,7 @@ int run_extract(int argc, char** argv)
 
 const char* edit_help =
   "usage: relief translate INPUT --handle V --to X Y Z -o OUT [options]\n"
-  "       relief rotate INPUT --center V --angle DEGREES -o OUT [options]\n"
+  "       relief rotate INPUT --center V --angle DEGREES [--keep-lengths] -o OUT [options]\n"
   "       relief scale INPUT --center V --factor S [--keep-height] -o OUT [options]\n"
   "\n"
   "Moves, turns or resizes the relief of INPUT over its base surface, keeping its\n"
@@ -474,6 +474,9 @@ const char* edit_help =
   "V is an input vertex index (0-based, input file order) on the relief; --to is a\n"
   "point near the surface, projected on the base; the angle is counterclockwise\n"
   "seen from above the base; the scale is isotropic (heights too) unless --keep-height.\n"
+  "A turn is the exact rigid turn of the footprint over the base; on a base curved\n"
+  "unequally in different directions (a cylinder, a saddle) that stretches the edges\n"
+  "above it, and --keep-lengths turns the footprint so that their lengths stay instead.\n"
   "\n"
   "options:\n"
   "  --labels L.txt          reuse a segmentation of 'relief extract --labels' (one 1/0 per\n"
@@ -549,7 +552,7 @@ int run_edit(const std::string& command, int argc, char** argv)
   std::vector<double> to;
   std::string vertex_text;
   double angle = std::numeric_limits<double>::quiet_NaN(), factor = std::numeric_limits<double>::quiet_NaN();
-  bool keep_height = false, quiet = false;
+  bool keep_height = false, keep_lengths = false, quiet = false;
   const std::string vertex_option = command == "translate" ? "--handle" : "--center";
   for(int i = 0; i < argc; ++i)
   {
@@ -607,6 +610,8 @@ int run_edit(const std::string& command, int argc, char** argv)
     }
     else if(a == "--keep-height" && command == "scale")
       keep_height = true;
+    else if(a == "--keep-lengths" && command == "rotate")
+      keep_lengths = true;
     else if(a == "--quiet")
       quiet = true;
     else if(!a.empty() && a[0] == '-')
@@ -683,7 +688,7 @@ int run_edit(const std::string& command, int argc, char** argv)
   if(command == "translate")
     moved = editor->translate(v, RT::Point(to[0], to[1], to[2]));
   else if(command == "rotate")
-    moved = editor->rotate(v, angle * M_PI / 180.);
+    moved = editor->rotate(v, angle * M_PI / 180., keep_lengths);
   else
     moved = editor->scale(v, factor, keep_height);
   if(!moved.success)

@@ -191,7 +191,16 @@ public:
 
   /// Turns the relief by `angle` radians (counterclockwise seen from above the base)
   /// about the base normal under `center` (a relief vertex).
-  Edit_result rotate(vertex_descriptor center, double angle)
+  ///
+  /// By default the footprint turns rigidly in the base's exponential map, which on
+  /// a plane, a cylinder and a sphere is the exact turn, and every height is kept. On
+  /// a base curved differently in different directions (a cylinder, a saddle) that
+  /// exact turn itself changes the lengths of edges above the base, by up to height
+  /// times the difference of the principal curvatures. With `keep_edge_lengths` the
+  /// footprint turns instead by the elliptic turn that keeps the lengths at each
+  /// edge's height, at the price of a footprint that is no longer the rigid turn
+  /// (the user manual gives the measured trade-off).
+  Edit_result rotate(vertex_descriptor center, double angle, bool keep_edge_lengths = false)
   {
     Edit_result r = check_vertex(center, "centre");
     if(!r.success)
@@ -200,7 +209,8 @@ public:
       return failure("the angle is not finite");
     const std::size_t c = std::size_t(m_patch.local[m_number(center)]);
     return run([&](std::size_t& steps) {
-      return internal::turn_or_scale_patch(m_patch, *m_base, c, angle, 1., false, m_step, m_iterations, &steps);
+      return internal::turn_or_scale_patch(m_patch, *m_base, c, angle, 1., false, m_step, m_iterations, &steps,
+                                           keep_edge_lengths);
     });
   }
 

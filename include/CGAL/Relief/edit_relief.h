@@ -68,15 +68,28 @@ Edit_result translate_relief(TriangleMesh& tmesh, IsReliefMap is_relief,
 /// @brief turns the relief by `angle` radians about the base normal under `center`
 /// (Section 4.1.2), counterclockwise seen from above the base, and stitches it back.
 ///
-/// Same in-place behaviour and named parameters as `translate_relief()`.
+/// Same in-place behaviour and named parameters as `translate_relief()`, and
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{keep_edge_lengths}
+///     \cgalParamDescription{turn the footprint by the elliptic turn that keeps the relief's
+///       edge lengths over a base curved unequally in different directions (a cylinder, a
+///       saddle), instead of the exact rigid turn, which stretches them there (see
+///       `Relief_editor::rotate()`)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// @param center a relief vertex, best near the middle of the relief
 template <typename TriangleMesh, typename IsReliefMap, typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Edit_result rotate_relief(TriangleMesh& tmesh, IsReliefMap is_relief,
                           typename boost::graph_traits<TriangleMesh>::vertex_descriptor center, double angle,
                           const NamedParameters& np = CGAL::parameters::default_values())
 {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const bool keep_edge_lengths = choose_parameter(get_parameter(np, internal_np::keep_edge_lengths), false);
   return internal::edit_in_place(tmesh, is_relief, np, [&](Relief_editor<TriangleMesh>& e) {
-    return e.rotate(center, angle);
+    return e.rotate(center, angle, keep_edge_lengths);
   });
 }
 

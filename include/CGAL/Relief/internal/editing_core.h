@@ -21,7 +21,10 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <array>
@@ -763,22 +766,121 @@ inline std::vector<Eigen::Vector2d> exponential_map(const Moving_patch& patch, s
   return u;
 }
 
+/// Shape operator of the base at the foot of `center` in the centre's frame (e1,
+/// e2): the least-squares gradient of the feet's normals over their
+/// exponential-map coordinates, symmetrized. Zero when the feet do not span a
+/// plane (the turn is then rigid).
+inline Eigen::Matrix2d fitted_shape_operator(const Moving_patch& patch, const std::vector<Eigen::Vector2d>& u,
+                                             const Vec3& e1, const Vec3& e2)
+{
+  Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
+  Eigen::Matrix<double, 3, 2> right = Eigen::Matrix<double, 3, 2>::Zero();
+  for(std::size_t i = 0; i < u.size(); ++i)
+  {
+    const Eigen::Vector3d row(u[i].x(), u[i].y(), 1.);
+    const Vec3& n = patch.foot[i].normal;
+    normal_matrix += row * row.transpose();
+    right += row * Eigen::RowVector2d(n.dot(e1), n.dot(e2));
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal_matrix);
+  const Eigen::Vector3d d = ldlt.vectorD();
+  if(ldlt.info() != Eigen::Success || !(d.minCoeff() > 1e-12 * d.maxCoeff()))
+    return Eigen::Matrix2d::Zero();
+  const Eigen::Matrix2d gradient = ldlt.solve(right).topRows<2>().transpose();
+  return 0.5 * (gradient + gradient.transpose());
+}
+
+/// The quarter-turn coordinates `w` of a turn that keeps the relief's edge lengths:
+/// turning by `a` places patch vertex i at cos(a) u_i + sin(a) w_i.
+///
+/// A point at height h over a base of shape operator A moves by (I + h A) dx when its
+/// foot moves by dx, so the turn that keeps the lengths at height h is the elliptic
+/// turn S^-1 R S, S = I + h A, and S^-1 R(a) S = cos(a) I + sin(a) S^-1 J S. Edges at
+/// different heights want different S; `w` is their least-squares compromise,
+/// sum over edges |w_i - w_j - S_ij^-1 J S_ij (u_i - u_j)|^2 with the centre fixed.
+/// Where A is a multiple of I (a plane, a sphere) w = J u: the rigid turn.
+/// Returns false when the system cannot be factorized.
+inline bool length_keeping_quarter_turn(const Moving_patch& patch, std::size_t center,
+                                        const std::vector<Eigen::Vector2d>& u, const Eigen::Matrix2d& shape,
+                                        std::vector<Eigen::Vector2d>& w)
+{
+  using Index = Eigen::Index;
+  const std::size_t p = u.size();
+  Eigen::Matrix2d J;
+  J << 0., -1., 1., 0.;
+  // a faint pull towards the rigid turn fixes the parts of the patch that no edge
+  // path joins to the centre, without moving the others measurably
+  const double pull = 1e-9;
+  std::vector<Eigen::Triplet<double> > entries;
+  entries.reserve(p + 4 * patch.edges.size());
+  Eigen::MatrixXd right = Eigen::MatrixXd::Zero(Index(p), 2);
+  for(std::size_t i = 0; i < p; ++i)
+  {
+    entries.emplace_back(Index(i), Index(i), i == center ? 1. : pull);
+    if(i != center)
+      right.row(Index(i)) = pull * (J * u[i]).transpose();
+  }
+  for(std::size_t e = 0; e < patch.edges.size(); ++e)
+  {
+    const std::size_t i = patch.edges[e][0], j = patch.edges[e][1];
+    const double h = 0.5 * patch.height_scale * (patch.height[i] + patch.height[j]);
+    const Eigen::Matrix2d S = Eigen::Matrix2d::Identity() + h * shape;
+    const Eigen::Vector2d g = S.inverse() * J * S * (u[i] - u[j]);
+    // the centre is fixed at 0: its edges only add to the other end's row
+    auto add_row = [&](std::size_t a, std::size_t b, const Eigen::Vector2d& pull_along) {
+      if(a == center)
+        return;
+      entries.emplace_back(Index(a), Index(a), 1.);
+      if(b != center)
+        entries.emplace_back(Index(a), Index(b), -1.);
+      right.row(Index(a)) += pull_along.transpose();
+    };
+    add_row(i, j, g);
+    add_row(j, i, -g);
+  }
+  Eigen::SparseMatrix<double> system(static_cast<Index>(p), static_cast<Index>(p));
+  system.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > ldlt(system);
+  if(ldlt.info() != Eigen::Success)
+    return false;
+  const Eigen::MatrixXd x = ldlt.solve(right);
+  if(ldlt.info() != Eigen::Success || !x.allFinite())
+    return false;
+  w.resize(p);
+  for(std::size_t i = 0; i < p; ++i)
+    w[i] = x.row(Index(i)).transpose();
+  return true;
+}
+
 /// Rotation (4.1.2) and scaling (4.1.3) about the foot of patch vertex `center`:
 /// each vertex follows its own trace, its exponential-map coordinates turned or
 /// scaled; the displacement of a step is given in the centre's tangent plane and
 /// turned to the vertex's normal by the minimal rotation, which on a cylinder and
 /// on a sphere is the transport along the geodesic from the centre (a frame
 /// carried along the vertex's own circle would turn by the curvature it encloses).
-/// Steps are cut so that no vertex moves more than `step_length`.
+/// Steps are cut so that no vertex moves more than `step_length`. With
+/// `keep_edge_lengths` a turn follows `length_keeping_quarter_turn()` instead of
+/// the rigid turn of the exponential-map coordinates.
 inline Move_status turn_or_scale_patch(Moving_patch& patch, const Base_locator& base, std::size_t center,
                                        double angle, double factor, bool keep_height, double step_length,
-                                       int iterations, std::size_t* steps_done = nullptr)
+                                       int iterations, std::size_t* steps_done = nullptr,
+                                       bool keep_edge_lengths = false)
 {
   Move_status status;
   const std::size_t p = patch.vertices.size();
   std::vector<Vec3> frame1, frame2;
   const std::vector<Eigen::Vector2d> u = exponential_map(patch, center, frame1, frame2);
   const Vec3 e1 = frame1[center], e2 = frame2[center];
+  std::vector<Eigen::Vector2d> w(p);
+  for(std::size_t i = 0; i < p; ++i)
+    w[i] = Eigen::Vector2d(-u[i].y(), u[i].x());
+  if(keep_edge_lengths && angle != 0. &&
+     !length_keeping_quarter_turn(patch, center, u, fitted_shape_operator(patch, u, e1, e2), w))
+  {
+    status.success = false;
+    status.reason = "the system of the length-keeping turn could not be factorized";
+    return status;
+  }
   const std::vector<Vec3> reference(1, e1.cross(e2));
   double reach = 0.;
   for(std::size_t i = 0; i < p; ++i)
@@ -790,8 +892,7 @@ inline Move_status turn_or_scale_patch(Moving_patch& patch, const Base_locator& 
   std::vector<Vec3> d(p);
   auto placed = [&](double t, std::size_t i) {
     const double a = t * angle, s = std::pow(factor, t);
-    return Eigen::Vector2d(s * (std::cos(a) * u[i].x() - std::sin(a) * u[i].y()),
-                           s * (std::sin(a) * u[i].x() + std::cos(a) * u[i].y()));
+    return Eigen::Vector2d(s * (std::cos(a) * u[i] + std::sin(a) * w[i]));
   };
   for(std::size_t s = 1; s <= steps; ++s)
   {

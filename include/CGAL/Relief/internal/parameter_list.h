@@ -25,3 +25,4 @@ CGAL_RELIEF_NAMED_PARAMETER(constraint_iterations_t, constraint_iterations, cons
 CGAL_RELIEF_NAMED_PARAMETER(step_length_t, step_length, step_length)
 CGAL_RELIEF_NAMED_PARAMETER(transition_rings_t, transition_rings, transition_rings)
 CGAL_RELIEF_NAMED_PARAMETER(keep_height_t, keep_height, keep_height)
+CGAL_RELIEF_NAMED_PARAMETER(keep_edge_lengths_t, keep_edge_lengths, keep_edge_lengths)
