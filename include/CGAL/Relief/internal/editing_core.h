@@ -790,66 +790,118 @@ inline Eigen::Matrix2d fitted_shape_operator(const Moving_patch& patch, const st
   return 0.5 * (gradient + gradient.transpose());
 }
 
-/// The quarter-turn coordinates `w` of a turn that keeps the relief's edge lengths:
-/// turning by `a` places patch vertex i at cos(a) u_i + sin(a) w_i.
-///
-/// A point at height h over a base of shape operator A moves by (I + h A) dx when its
-/// foot moves by dx, so the turn that keeps the lengths at height h is the elliptic
-/// turn S^-1 R S, S = I + h A, and S^-1 R(a) S = cos(a) I + sin(a) S^-1 J S. Edges at
-/// different heights want different S; `w` is their least-squares compromise,
-/// sum over edges |w_i - w_j - S_ij^-1 J S_ij (u_i - u_j)|^2 with the centre fixed.
-/// Where A is a multiple of I (a plane, a sphere) w = J u: the rigid turn.
-/// Returns false when the system cannot be factorized.
-inline bool length_keeping_quarter_turn(const Moving_patch& patch, std::size_t center,
-                                        const std::vector<Eigen::Vector2d>& u, const Eigen::Matrix2d& shape,
-                                        std::vector<Eigen::Vector2d>& w)
+/// Tangent coordinates that follow given vectors along the patch edges best: the
+/// least-squares solution of sum over edges |x_i - x_j - v_e|^2 with x fixed on
+/// `center`. The system depends on the patch alone, so it is factorized once.
+class Edge_vector_fit
 {
-  using Index = Eigen::Index;
-  const std::size_t p = u.size();
+public:
+  Edge_vector_fit(const Moving_patch& patch, std::size_t center) : m_patch(&patch), m_center(center)
+  {
+    using Index = Eigen::Index;
+    const std::size_t p = patch.vertices.size();
+    std::vector<Eigen::Triplet<double> > entries;
+    entries.reserve(p + 3 * patch.edges.size());
+    for(std::size_t i = 0; i < p; ++i)
+      entries.emplace_back(Index(i), Index(i), i == center ? 1. : pull);
+    for(const auto& e : patch.edges)
+      for(int k = 0; k < 2; ++k)
+      {
+        const std::size_t a = e[k], b = e[1 - k];
+        if(a == center)
+          continue;
+        entries.emplace_back(Index(a), Index(a), 1.);
+        if(b != center)
+          entries.emplace_back(Index(a), Index(b), -1.);
+      }
+    Eigen::SparseMatrix<double> system(static_cast<Index>(p), static_cast<Index>(p));
+    system.setFromTriplets(entries.begin(), entries.end());
+    m_ldlt.compute(system);
+  }
+
+  bool is_valid() const { return m_ldlt.info() == Eigen::Success; }
+
+  /// `along[e]` is the wanted x_i - x_j of edge e = (i, j); the centre keeps
+  /// `fallback[center]`, and the parts of the patch that no edge path joins to the
+  /// centre follow `fallback` by a faint pull that moves the others by nothing
+  /// measurable. False when the solve fails.
+  bool solve(const std::vector<Eigen::Vector2d>& along, const std::vector<Eigen::Vector2d>& fallback,
+             std::vector<Eigen::Vector2d>& x) const
+  {
+    using Index = Eigen::Index;
+    const std::size_t p = fallback.size();
+    Eigen::MatrixXd right(Index(p), 2);
+    for(std::size_t i = 0; i < p; ++i)
+      right.row(Index(i)) = (i == m_center ? 1. : pull) * fallback[i].transpose();
+    for(std::size_t e = 0; e < m_patch->edges.size(); ++e)
+      for(int k = 0; k < 2; ++k)
+      {
+        const std::size_t a = m_patch->edges[e][k], b = m_patch->edges[e][1 - k];
+        if(a == m_center)
+          continue;
+        right.row(Index(a)) += (k == 0 ? along[e] : Eigen::Vector2d(-along[e])).transpose();
+        if(b == m_center)
+          right.row(Index(a)) += fallback[m_center].transpose();
+      }
+    const Eigen::MatrixXd solution = m_ldlt.solve(right);
+    if(m_ldlt.info() != Eigen::Success || !solution.allFinite())
+      return false;
+    x.resize(p);
+    for(std::size_t i = 0; i < p; ++i)
+      x[i] = solution.row(Index(i)).transpose();
+    return true;
+  }
+
+private:
+  static constexpr double pull = 1e-9;
+  const Moving_patch* m_patch;
+  std::size_t m_center;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > m_ldlt;
+};
+
+/// The elliptic quarter turn of every patch edge, S^-1 J S (u_i - u_j) with
+/// S = I + h A at the edge's mean height h over the base of shape operator A.
+///
+/// A point at height h moves by (I + h A) dx when its foot moves by dx, so the turn
+/// that keeps the lengths at height h is S^-1 R S, and S^-1 R(a) S = cos(a) I +
+/// sin(a) S^-1 J S: fitted to these quarter turns, w gives the turn by any angle,
+/// cos(a) u + sin(a) w. Where A is a multiple of I (a plane, a sphere) w = J u.
+inline std::vector<Eigen::Vector2d> length_keeping_quarter_turns(const Moving_patch& patch,
+                                                                 const std::vector<Eigen::Vector2d>& u,
+                                                                 const Eigen::Matrix2d& shape)
+{
   Eigen::Matrix2d J;
   J << 0., -1., 1., 0.;
-  // a faint pull towards the rigid turn fixes the parts of the patch that no edge
-  // path joins to the centre, without moving the others measurably
-  const double pull = 1e-9;
-  std::vector<Eigen::Triplet<double> > entries;
-  entries.reserve(p + 4 * patch.edges.size());
-  Eigen::MatrixXd right = Eigen::MatrixXd::Zero(Index(p), 2);
-  for(std::size_t i = 0; i < p; ++i)
-  {
-    entries.emplace_back(Index(i), Index(i), i == center ? 1. : pull);
-    if(i != center)
-      right.row(Index(i)) = pull * (J * u[i]).transpose();
-  }
+  std::vector<Eigen::Vector2d> turned(patch.edges.size());
   for(std::size_t e = 0; e < patch.edges.size(); ++e)
   {
     const std::size_t i = patch.edges[e][0], j = patch.edges[e][1];
     const double h = 0.5 * patch.height_scale * (patch.height[i] + patch.height[j]);
     const Eigen::Matrix2d S = Eigen::Matrix2d::Identity() + h * shape;
-    const Eigen::Vector2d g = S.inverse() * J * S * (u[i] - u[j]);
-    // the centre is fixed at 0: its edges only add to the other end's row
-    auto add_row = [&](std::size_t a, std::size_t b, const Eigen::Vector2d& pull_along) {
-      if(a == center)
-        return;
-      entries.emplace_back(Index(a), Index(a), 1.);
-      if(b != center)
-        entries.emplace_back(Index(a), Index(b), -1.);
-      right.row(Index(a)) += pull_along.transpose();
-    };
-    add_row(i, j, g);
-    add_row(j, i, -g);
+    turned[e] = S.inverse() * J * S * (u[i] - u[j]);
   }
-  Eigen::SparseMatrix<double> system(static_cast<Index>(p), static_cast<Index>(p));
-  system.setFromTriplets(entries.begin(), entries.end());
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > ldlt(system);
-  if(ldlt.info() != Eigen::Success)
-    return false;
-  const Eigen::MatrixXd x = ldlt.solve(right);
-  if(ldlt.info() != Eigen::Success || !x.allFinite())
-    return false;
-  w.resize(p);
-  for(std::size_t i = 0; i < p; ++i)
-    w[i] = x.row(Index(i)).transpose();
-  return true;
+  return turned;
+}
+
+/// The edge vectors of `y` scaled so that each edge, with its current rise across
+/// the base, gets back its rest length: the low-frequency part of the length error
+/// that the local Gauss-Seidel sweeps leave (the stretch that the base's curvature
+/// changes from place to place), for one more fit.
+inline std::vector<Eigen::Vector2d> length_restoring_edge_vectors(const Moving_patch& patch,
+                                                                  const std::vector<Eigen::Vector2d>& y)
+{
+  std::vector<Eigen::Vector2d> along(patch.edges.size());
+  for(std::size_t e = 0; e < patch.edges.size(); ++e)
+  {
+    const std::size_t i = patch.edges[e][0], j = patch.edges[e][1];
+    const double rest = patch.footprint_scale * patch.edge_tangent[e], rise = patch.height_scale * patch.edge_rise[e];
+    const double now = (patch.position[i] - patch.position[j]).norm();
+    // the part of the current length along the base; an edge that is nearly all
+    // rise says little about the footprint and is changed by at most 10%
+    const double now_along = std::sqrt(std::max(now * now - rise * rise, 0.25 * rest * rest));
+    along[e] = std::clamp(rest / now_along, 0.9, 1.1) * (y[i] - y[j]);
+  }
+  return along;
 }
 
 /// Rotation (4.1.2) and scaling (4.1.3) about the foot of patch vertex `center`:
@@ -874,12 +926,20 @@ inline Move_status turn_or_scale_patch(Moving_patch& patch, const Base_locator& 
   std::vector<Eigen::Vector2d> w(p);
   for(std::size_t i = 0; i < p; ++i)
     w[i] = Eigen::Vector2d(-u[i].y(), u[i].x());
-  if(keep_edge_lengths && angle != 0. &&
-     !length_keeping_quarter_turn(patch, center, u, fitted_shape_operator(patch, u, e1, e2), w))
-  {
+  keep_edge_lengths = keep_edge_lengths && angle != 0.;
+  std::unique_ptr<Edge_vector_fit> fit;
+  auto numerical_failure = [&]() {
     status.success = false;
-    status.reason = "the system of the length-keeping turn could not be factorized";
+    status.reason = "the least-squares system of the length-keeping turn could not be solved";
     return status;
+  };
+  if(keep_edge_lengths)
+  {
+    fit = std::make_unique<Edge_vector_fit>(patch, center);
+    if(!fit->is_valid() ||
+       !fit->solve(length_keeping_quarter_turns(patch, u, fitted_shape_operator(patch, u, e1, e2)),
+                   std::vector<Eigen::Vector2d>(w), w))
+      return numerical_failure();
   }
   const std::vector<Vec3> reference(1, e1.cross(e2));
   double reach = 0.;
@@ -904,6 +964,24 @@ inline Move_status turn_or_scale_patch(Moving_patch& patch, const Base_locator& 
     }
     patch.footprint_scale = s0 * std::pow(factor, t1);
     patch.height_scale = keep_height ? h0 : h0 * std::pow(factor, t1);
+    status = move_step(patch, base, d, reference, iterations, step_length);
+    if(!status.success)
+      return status;
+  }
+  if(keep_edge_lengths)
+  {
+    // one correction: a second gains a tenth as much (0.0097 to 0.0095 on the
+    // evaluation's worst case, a ring on a saddle)
+    std::vector<Eigen::Vector2d> y(p), corrected;
+    for(std::size_t i = 0; i < p; ++i)
+      y[i] = placed(1., i);
+    if(!fit->solve(length_restoring_edge_vectors(patch, y), y, corrected))
+      return numerical_failure();
+    for(std::size_t i = 0; i < p; ++i)
+    {
+      const Eigen::Vector2d du = corrected[i] - y[i];
+      d[i] = du.x() * e1 + du.y() * e2;
+    }
     status = move_step(patch, base, d, reference, iterations, step_length);
     if(!status.success)
       return status;
