@@ -44,7 +44,7 @@ int main(int argc, char** argv)
       handle = v;
     }
 
-  for(const std::string op : {"translate", "rotate", "scale"})
+  for(const std::string op : {"translate", "rotate", "rotate_keeping_lengths", "scale"})
   {
     Mesh edited = mesh; // the edit replaces the mesh it is given
     auto edited_relief = edited.property_map<V, bool>("v:relief").first;
@@ -53,8 +53,11 @@ int main(int argc, char** argv)
     if(op == "translate") // 0.2 along the cylinder's axis
       r = CGAL::Relief::translate_relief(edited, edited_relief, handle, base[handle] + RS::Vector(0., 0.2, 0.),
                                          RP::base_point_map(edited_base));
-    else if(op == "rotate") // 30 degrees
+    else if(op == "rotate") // 30 degrees, the exact turn: it stretches the top across the axis
       r = CGAL::Relief::rotate_relief(edited, edited_relief, handle, M_PI / 6., RP::base_point_map(edited_base));
+    else if(op == "rotate_keeping_lengths") // the same turn, keeping the edge lengths instead
+      r = CGAL::Relief::rotate_relief(edited, edited_relief, handle, M_PI / 6.,
+                                      RP::keep_edge_lengths(true, RP::base_point_map(edited_base)));
     else // 20% smaller, heights too
       r = CGAL::Relief::scale_relief(edited, edited_relief, handle, 0.8, RP::base_point_map(edited_base));
     if(!r)
