@@ -71,7 +71,8 @@ static std::vector<Scan_case> scan_cases(int resolution)
     k.base_bar = base_bar;
     cases.push_back(k);
   };
-  const RS::Base bases[] = {RS::Base::plane, RS::Base::cylinder, RS::Base::sphere, RS::Base::saddle};
+  // waves last, so that the other bases keep their raised and lowered draws
+  const RS::Base bases[] = {RS::Base::plane, RS::Base::cylinder, RS::Base::sphere, RS::Base::saddle, RS::Base::waves};
   int parity = 0;
   for(RS::Base b : bases)
     for(RS::Shape s : RS::all_shapes())
@@ -81,7 +82,7 @@ static std::vector<Scan_case> scan_cases(int resolution)
       add(b, s, parity % 2, 0., false, 0.03, 0.95, 0.05);
       ++parity;
     }
-  for(RS::Base b : bases)
+  for(RS::Base b : {RS::Base::plane, RS::Base::cylinder, RS::Base::sphere, RS::Base::saddle})
     add(b, RS::Shape::several, false, 0., false, 0., 0.97, 0.03);
   add(RS::Base::plane, RS::Shape::several, true, 0.15, true, 0., 0.95, 0.05);
   add(RS::Base::sphere, RS::Shape::several, false, 0.15, false, 0., 0.95, 0.05);

@@ -911,7 +911,7 @@ inline std::vector<Eigen::Vector2d> length_restoring_edge_vectors(const Moving_p
 /// on a sphere is the transport along the geodesic from the centre (a frame
 /// carried along the vertex's own circle would turn by the curvature it encloses).
 /// Steps are cut so that no vertex moves more than `step_length`. With
-/// `keep_edge_lengths` a turn follows `length_keeping_quarter_turn()` instead of
+/// `keep_edge_lengths` a turn follows `length_keeping_quarter_turns()` instead of
 /// the rigid turn of the exponential-map coordinates.
 inline Move_status turn_or_scale_patch(Moving_patch& patch, const Base_locator& base, std::size_t center,
                                        double angle, double factor, bool keep_height, double step_length,
@@ -970,7 +970,7 @@ inline Move_status turn_or_scale_patch(Moving_patch& patch, const Base_locator& 
   }
   if(keep_edge_lengths)
   {
-    // one correction: a second gains a tenth as much (0.0097 to 0.0095 on the
+    // one correction: a second gains a fifth as much (0.0097 to 0.0095 on the
     // evaluation's worst case, a ring on a saddle)
     std::vector<Eigen::Vector2d> y(p), corrected;
     for(std::size_t i = 0; i < p; ++i)
