@@ -92,7 +92,7 @@ int main(int argc, char** argv)
         }
         else if(op == RS::Edit_operation::translate)
           moved = editor.translate(e.handle, target);
-        else if(op == RS::Edit_operation::rotate || op == RS::Edit_operation::rotate_keeping_lengths)
+        else if(RS::is_turn(op))
           moved = editor.rotate(e.handle, e.angle, op == RS::Edit_operation::rotate_keeping_lengths);
         else
           moved = editor.scale(e.handle, e.factor);
@@ -122,7 +122,7 @@ int main(int argc, char** argv)
             du = ut - u0;
             dv = vt - v0;
           }
-          else if(op == RS::Edit_operation::rotate || op == RS::Edit_operation::rotate_keeping_lengths)
+          else if(RS::is_turn(op))
             angle = e.angle;
           else
             factor = e.factor;

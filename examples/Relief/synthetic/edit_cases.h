@@ -23,6 +23,11 @@ namespace Relief_synthetic {
 /// `rotate_keeping_lengths` is the turn with `keep_edge_lengths(true)`.
 enum class Edit_operation { translate, rotate, rotate_keeping_lengths, scale };
 
+inline bool is_turn(Edit_operation op)
+{
+  return op == Edit_operation::rotate || op == Edit_operation::rotate_keeping_lengths;
+}
+
 inline std::string name(Edit_operation op)
 {
   switch(op)

@@ -414,6 +414,21 @@ inline std::vector<char> pinned_outside(const Mesh_arrays& m, const std::vector<
   return pinned;
 }
 
+/// The vertices a fill of `region` keeps (pinned_outside()) in `pinned`, and a
+/// failure when a free part has none of them to anchor it.
+inline Solve_status pin_outside_region(const Mesh_arrays& m, const std::vector<char>& region,
+                                       const std::vector<char>& never_moves, std::vector<char>& pinned)
+{
+  pinned = pinned_outside(m, region, never_moves);
+  Solve_status status;
+  if(!every_free_component_is_anchored(m, pinned))
+  {
+    status.success = false;
+    status.reason = "the region to fill covers a whole connected component: nothing anchors the base there";
+  }
+  return status;
+}
+
 /// Unit face normals, each the mean of its vertices' rows of `N`.
 inline std::vector<Vec3> mean_face_normals(const Mesh_arrays& m, const Eigen::MatrixXd& N)
 {
@@ -477,14 +492,10 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
 {
   const std::size_t n = m.number_of_vertices();
   const std::vector<char>& never_moves = fixed != nullptr ? *fixed : m.on_border;
-  std::vector<char> pinned = pinned_outside(m, region, never_moves);
-  Solve_status status;
-  if(!every_free_component_is_anchored(m, pinned))
-  {
-    status.success = false;
-    status.reason = "the region to fill covers a whole connected component: nothing anchors the base there";
+  std::vector<char> pinned;
+  Solve_status status = pin_outside_region(m, region, never_moves, pinned);
+  if(!status.success)
     return status;
-  }
   Sparse own;
   const Sparse& A = given_or_built_bilaplacian(m, bilaplacian, own);
   if(fill_positions)
@@ -787,14 +798,10 @@ Solve_status smoothing_fill_core(const Mesh_arrays& m, const std::vector<char>& 
                                  const std::vector<char>& fixed, int band_rings)
 {
   const std::size_t n = m.number_of_vertices();
-  std::vector<char> pinned = pinned_outside(m, region, fixed);
-  if(!every_free_component_is_anchored(m, pinned))
-  {
-    Solve_status refused;
-    refused.success = false;
-    refused.reason = "the region to fill covers a whole connected component: nothing anchors the base there";
-    return refused;
-  }
+  std::vector<char> pinned;
+  const Solve_status anchored = pin_outside_region(m, region, fixed, pinned);
+  if(!anchored.success)
+    return anchored;
   int parts = 0;
   const std::vector<int> part = connected_components(m, region, &parts);
   // every vertex within the band goes to the part that reaches it first
