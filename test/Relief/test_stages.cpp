@@ -143,6 +143,69 @@ TEST(MeshArrays, WidthsFollowTheSamplingBeyondTheSuites)
   EXPECT_EQ(I::rings_spanning_width(f.arrays, 0), 0);
 }
 
+TEST(SmoothNormals, CoarseSamplingCarriesTheLowPass)
+{
+  namespace I = CGAL::Relief::internal;
+  for(RS::Base b : {RS::Base::plane, RS::Base::sphere, RS::Base::saddle})
+  {
+    RS::Ground_truth g = make_case(b, RS::Shape::disc, false, true, 100);
+    I::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+    const I::Mesh_arrays& m = c.arrays;
+    const double scale = I::effective_smoothing_scale(m, 0.);
+    // the suites' sampling is the reference: solved on the mesh itself
+    EXPECT_EQ(I::coarse_smoothing_radius(m, scale), 0);
+    I::Default_solver solver;
+    std::vector<I::Vec3> exact, coarse;
+    ASSERT_TRUE(I::smoothed_surface_normals(m, scale, solver, exact).success);
+    for(int radius : {1, 2})
+    {
+      const I::Coarse_sampling sampling = I::coarse_sampling(m, radius);
+      // disjoint whole balls: every vertex within `radius` rings of a seed is its
+      for(std::size_t s = 0; s < sampling.seed.size(); ++s)
+      {
+        std::vector<char> ball(m.number_of_vertices(), 0);
+        ball[sampling.seed[s]] = 1;
+        ball = I::dilate(m, ball, radius);
+        for(std::size_t v = 0; v < ball.size(); ++v)
+          if(ball[v])
+            ASSERT_EQ(sampling.aggregate[v], s) << "seed " << s << ", vertex " << v;
+      }
+      for(std::size_t v = 0; v < m.number_of_vertices(); ++v)
+        ASSERT_NE(sampling.aggregate[v], I::Coarse_sampling::none);
+      EXPECT_LT(sampling.seed.size(), m.number_of_vertices() / (2 * radius * radius + 1));
+      ASSERT_TRUE(I::coarse_smoothed_surface_normals(m, scale, radius, solver, coarse).success);
+      // mean angles in degrees: coarse to exact, and either to the true base normal
+      double mean = 0., exact_off = 0., coarse_off = 0.;
+      for(std::size_t v = 0; v < m.number_of_vertices(); ++v)
+      {
+        mean += std::acos(std::min(1., exact[v].dot(coarse[v])));
+        const auto t = CGAL::Polygon_mesh_processing::compute_vertex_normal(c.number[v], g.base);
+        const I::Vec3 truth(t.x(), t.y(), t.z());
+        exact_off += std::acos(std::min(1., exact[v].dot(truth)));
+        coarse_off += std::acos(std::min(1., coarse[v].dot(truth)));
+      }
+      mean *= 180. / CGAL_PI / double(m.number_of_vertices());
+      exact_off *= 180. / CGAL_PI / double(m.number_of_vertices());
+      coarse_off *= 180. / CGAL_PI / double(m.number_of_vertices());
+      // a filter of its own (the uniform Laplacian of another graph), as close
+      // to the true base normal as the mesh's (measured 1.45 to 3.01 degrees
+      // against 1.85 to 2.90), and near it
+      EXPECT_LT(coarse_off, 1.1 * exact_off) << RS::name(b) << ", radius " << radius;
+      EXPECT_LT(mean, 2.) << RS::name(b) << ", radius " << radius;
+    }
+  }
+  // a mesh as fine as a million vertices over the same square: balls of 2 rings;
+  // a cut-off of 100 edge lengths needs the mesh's own sampling
+  RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::disc, false, true, 100);
+  I::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+  I::Mesh_arrays fine = c.arrays;
+  const double diagonal = 2. * I::effective_smoothing_scale(fine, 0.);
+  fine.mean_edge_length = diagonal / 1414.;
+  EXPECT_EQ(I::coarse_smoothing_radius(fine, diagonal / 2.), 2);
+  EXPECT_EQ(I::coarse_smoothing_radius(fine, 100. * fine.mean_edge_length), 0);
+  EXPECT_EQ(I::coarse_smoothing_radius(fine, 300. * fine.mean_edge_length), 1);
+}
+
 TEST(SmoothNormals, ReliableSetExcludesTheRelief)
 {
   RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::ring);
@@ -498,6 +561,12 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
   };
   Solver large(0); // every system is large enough for CHOLMOD
   check(large, A, true);
+  // the numerical factor given back: no solve until the next factorization
+  large.release_factor();
+  {
+    Solver::Vector x(std::size_t(A.rows())), rhs(std::size_t(A.rows()));
+    EXPECT_FALSE(large.linear_solver(rhs, x));
+  }
   check(large, A2, true); // same pattern: the analysis is reused with the new values
   check(large, B, true);  // another pattern: analysed anew
   Solver small;           // the default threshold: these go to SimplicialLDLT

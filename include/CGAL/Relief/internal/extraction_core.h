@@ -7,6 +7,7 @@
 #ifndef CGAL_RELIEF_INTERNAL_EXTRACTION_CORE_H
 #define CGAL_RELIEF_INTERNAL_EXTRACTION_CORE_H
 
+#include <CGAL/Relief/internal/coarse_sampling.h>
 #include <CGAL/Relief/internal/gaussian_mixture.h>
 #include <CGAL/Relief/internal/linear_systems.h>
 #include <CGAL/Relief/internal/mesh_arrays.h>
@@ -144,8 +145,8 @@ Solve_status weighted_low_pass(const Mesh_arrays& m, const std::vector<double>& 
 /// Eq. (3): reliable normals are hard constraints (the limit of the paper's
 /// large weight w), and the rest minimise ||L N||^2.
 template <typename Solver>
-Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver& solver,
-                                      std::vector<Vec3>& smoothed_normals, const Sparse* bilaplacian = nullptr)
+Solve_status smoothed_surface_normals_on_mesh(const Mesh_arrays& m, double scale, Solver& solver,
+                                              std::vector<Vec3>& smoothed_normals, const Sparse* bilaplacian)
 {
   const std::size_t n = m.number_of_vertices();
   const double h = m.mean_edge_length;
@@ -171,6 +172,52 @@ Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver
   if(status.success)
     smoothed_normals = vertex_normals(m, filtered);
   return status;
+}
+
+/// The radius of the balls of a coarse sampling (see coarse_sampling()) that
+/// carries eq. (1) as faithfully as the sampling the defaults were set at, or 0
+/// when the mesh itself is no finer. Eq. (1) passes wavelengths above `scale`
+/// only, so its result varies on that scale: the sampling needs no spacing finer
+/// than the reference spacing (see reference_spacing()) or one hundredth of the
+/// cut-off (the default cut-off is 100 reference spacings), whichever is
+/// smaller. Seeds 2 r + 1 to about 3 r rings apart keep within k edge lengths
+/// for r = k / 3.
+inline int coarse_smoothing_radius(const Mesh_arrays& m, double scale)
+{
+  if(!(m.mean_edge_length > 0.))
+    return 0;
+  const double spacing = std::min(reference_spacing(m), scale / 100.);
+  return int(std::min(std::floor(spacing / m.mean_edge_length + 1e-9), 1e6)) / 3;
+}
+
+/// Eq. (1) (see smoothed_surface_normals_on_mesh()) on the coarse sampling
+/// with balls of `radius` rings (see coarse_sampling()), the smoothed normals
+/// brought back to every vertex (see interpolated_normals()).
+template <typename Solver>
+Solve_status coarse_smoothed_surface_normals(const Mesh_arrays& m, double scale, int radius, Solver& solver,
+                                             std::vector<Vec3>& smoothed_normals)
+{
+  const Coarse_sampling coarse = coarse_sampling(m, radius);
+  std::vector<Vec3> coarse_normals;
+  const Solve_status status = smoothed_surface_normals_on_mesh(coarse.mesh, scale, solver, coarse_normals, nullptr);
+  if(status.success)
+    smoothed_normals = interpolated_normals(m, coarse, coarse_normals, vertex_normals(m, m.points));
+  return status;
+}
+
+/// Eq. (1), on a coarse sampling when the mesh is finer than the filter needs
+/// (see coarse_smoothing_radius()): the bilaplacian of a million vertices has a
+/// factor of 1.6 GB, that of its sampling about 6 rings apart one of some tens
+/// of MB, and the smoothed normals vary on the cut-off's scale, which the
+/// sampling resolves. `bilaplacian`, when given, is the fine mesh's.
+template <typename Solver>
+Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver& solver,
+                                      std::vector<Vec3>& smoothed_normals, const Sparse* bilaplacian = nullptr)
+{
+  const int radius = coarse_smoothing_radius(m, scale);
+  if(radius == 0)
+    return smoothed_surface_normals_on_mesh(m, scale, solver, smoothed_normals, bilaplacian);
+  return coarse_smoothed_surface_normals(m, scale, radius, solver, smoothed_normals);
 }
 
 /// The vertices whose normal is within `reliable_cosine` of the smoothed one.
@@ -247,8 +294,15 @@ Solve_status integrate_edge_vectors(const Mesh_arrays& m, const Guide& guide, co
                                     std::vector<Vec3>& X, Solver& solver)
 {
   const std::size_t n = m.number_of_vertices();
-  std::vector<Eigen::Triplet<double> > t;
-  t.reserve(12 * m.faces.size());
+  // faces per edge, at the edge's two places in the rings: the matrix is the
+  // graph Laplacian with these weights, built in place (a list of 12 triplets
+  // per face took 383 MB at a million vertices, more than the system itself)
+  std::vector<int> faces_on_edge(m.ring.size(), 0);
+  auto slot = [&](std::size_t a, std::size_t b) {
+    return std::size_t(std::lower_bound(m.ring.begin() + std::ptrdiff_t(m.ring_begin[a]),
+                                        m.ring.begin() + std::ptrdiff_t(m.ring_begin[a + 1]), b) -
+                       m.ring.begin());
+  };
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(Eigen::Index(n), 3);
   for(std::size_t f = 0; f < m.faces.size(); ++f)
   {
@@ -259,16 +313,35 @@ Solve_status integrate_edge_vectors(const Mesh_arrays& m, const Guide& guide, co
     {
       const std::size_t a = tri[std::size_t(k)], b = tri[std::size_t((k + 1) % 3)];
       const Vec3 g = guide(f, std::size_t(k), Vec3(X[b] - X[a]));
-      t.emplace_back(int(a), int(a), 1.);
-      t.emplace_back(int(b), int(b), 1.);
-      t.emplace_back(int(a), int(b), -1.);
-      t.emplace_back(int(b), int(a), -1.);
+      ++faces_on_edge[slot(a, b)];
+      ++faces_on_edge[slot(b, a)];
       B.row(Eigen::Index(a)) -= g.transpose();
       B.row(Eigen::Index(b)) += g.transpose();
     }
   }
   Sparse A(static_cast<int>(n), static_cast<int>(n));
-  A.setFromTriplets(t.begin(), t.end());
+  A.reserve(Eigen::Index(m.ring.size() + n));
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    A.startVec(Eigen::Index(i));
+    double degree = 0.;
+    for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+      degree += faces_on_edge[k];
+    bool diagonal_placed = false;
+    for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+    {
+      if(!diagonal_placed && m.ring[k] > i && degree > 0.)
+      {
+        A.insertBack(Eigen::Index(i), Eigen::Index(i)) = degree;
+        diagonal_placed = true;
+      }
+      if(faces_on_edge[k] > 0)
+        A.insertBack(Eigen::Index(m.ring[k]), Eigen::Index(i)) = -double(faces_on_edge[k]);
+    }
+    if(!diagonal_placed && degree > 0.)
+      A.insertBack(Eigen::Index(i), Eigen::Index(i)) = degree;
+  }
+  A.finalize();
   Eigen::MatrixXd Y = to_matrix(X);
   Solve_status status = solve_pinned(A, B, pinned, Y, solver);
   if(status.success)
@@ -295,18 +368,20 @@ Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>
     status.reason = "nothing anchors the base surface on a closed part: it has neither a boundary nor a coherent patch of reliable normals (give a region of interest)";
     return status;
   }
-  std::vector<Eigen::Matrix3d> rotation(m.faces.size(), Eigen::Matrix3d::Identity());
+  // quaternions: 64 MB at a million vertices where the matrices took 144 MB
+  std::vector<Eigen::Quaterniond> rotation(m.faces.size(), Eigen::Quaterniond::Identity());
   for(std::size_t f = 0; f < m.faces.size(); ++f)
   {
     const auto& tri = m.faces[f];
     const Vec3 from = face_normal(m, m.points, f);
     const Vec3 to = smoothed[tri[0]] + smoothed[tri[1]] + smoothed[tri[2]];
     if(from.norm() > 0. && to.norm() > 0.)
-      rotation[f] = Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix();
+      rotation[f] = Eigen::Quaterniond::FromTwoVectors(from, to);
   }
   base = m.points;
-  return integrate_edge_vectors(m, [&](std::size_t f, std::size_t, const Vec3& e) { return Vec3(rotation[f] * e); }, pinned,
-                                base, solver);
+  return integrate_edge_vectors(
+    m, [&](std::size_t f, std::size_t, const Vec3& e) { return Vec3(rotation[f].toRotationMatrix() * e); }, pinned,
+    base, solver);
 }
 
 /// Eq. (1) with one weight for every vertex: the positions filtered with their

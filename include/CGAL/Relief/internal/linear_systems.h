@@ -47,6 +47,23 @@ using Sparse = Eigen::SparseMatrix<double>;
 /// A matrix with the pattern of the previous one reuses its analysis (the
 /// detail-scale search refactors one pattern with other weights).
 /// Copies share the factorization, as with `CGAL::Eigen_solver_traits`.
+/// Eigen's CHOLMOD factorization that can give its numerical factor back and
+/// keep the analysis, so that a later matrix of the same pattern is factored
+/// without analysing it again.
+template <typename SparseMatrix>
+class Cholmod_factorization : public Eigen::CholmodDecomposition<SparseMatrix>
+{
+public:
+  void keep_analysis_only()
+  {
+    if(this->m_cholmodFactor == nullptr || !this->m_factorizationIsOk)
+      return;
+    cholmod_factor* L = this->m_cholmodFactor;
+    cholmod_change_factor(CHOLMOD_PATTERN, L->is_ll, L->is_super, true, true, L, &this->cholmod());
+    this->m_factorizationIsOk = false;
+  }
+};
+
 class Cholmod_solver
 {
 public:
@@ -83,7 +100,7 @@ public:
     if(!s.cholmod || !same_pattern(M))
     {
       s.cholmod.reset();
-      s.cholmod = std::make_unique<Eigen::CholmodDecomposition<Matrix::EigenType> >();
+      s.cholmod = std::make_unique<Cholmod_factorization<Matrix::EigenType> >();
       s.cholmod->setMode(Eigen::CholmodAuto);
       cholmod_common& c = s.cholmod->cholmod();
       c.nmethods = 1;
@@ -124,6 +141,19 @@ public:
     return s.ldlt->info() == Eigen::Success;
   }
 
+  /// Frees the numerical factor and keeps CHOLMOD's analysis. The stages keep
+  /// one solver from system to system: without this, the factor of one system
+  /// (646 MB for the base at a million vertices) stays beside the next stage's
+  /// data until the next factorization.
+  void release_factor()
+  {
+    State& s = *m_state;
+    s.ldlt.reset();
+    if(s.cholmod)
+      s.cholmod->keep_analysis_only();
+    s.factored = false;
+  }
+
   /// The nonzeros of the whole symmetric matrix, whether M stores it whole or
   /// only its lower triangle (as `solve_pinned` does for this solver): the
   /// thresholds are in whole-matrix entries.
@@ -143,7 +173,7 @@ private:
   struct State
   {
     std::unique_ptr<Eigen::SimplicialLDLT<Matrix::EigenType> > ldlt;
-    std::unique_ptr<Eigen::CholmodDecomposition<Matrix::EigenType> > cholmod;
+    std::unique_ptr<Cholmod_factorization<Matrix::EigenType> > cholmod;
     std::vector<Matrix::EigenType::StorageIndex> outer, inner; // the pattern CHOLMOD analysed
     bool factored = false;
   };
@@ -161,10 +191,16 @@ private:
   Eigen::Index m_cholmod_from;
 };
 using Default_solver = Cholmod_solver;
+inline void release_factor(Cholmod_solver& solver) { solver.release_factor(); }
 #else
 using Default_solver =
   CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> >;
 #endif
+
+/// Other solvers keep their factor until the next one.
+template <typename Solver>
+void release_factor(Solver&)
+{}
 
 /// Uniform Laplacian normalised by valence, (L x)_i = x_i - mean of the 1-ring.
 /// Dimensionless, so a system built on it does not depend on the mesh's units.
@@ -500,6 +536,7 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
         X(i, col) = v;
       }
   }
+  release_factor(solver);
   return status;
 }
 

@@ -103,6 +103,21 @@ private:
   std::vector<vertex_descriptor> m_vertices;
 };
 
+/// The mean length of the edges that the 1-rings give, each counted once.
+inline double mean_ring_edge_length(const Mesh_arrays& m)
+{
+  double total = 0.;
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < m.number_of_vertices(); ++i)
+    for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+      if(m.ring[k] > i)
+      {
+        total += (m.points[m.ring[k]] - m.points[i]).norm();
+        ++count;
+      }
+  return count > 0 ? total / double(count) : 0.;
+}
+
 inline void build_rings(Mesh_arrays& m)
 {
   const std::size_t n = m.points.size();
@@ -122,16 +137,7 @@ inline void build_rings(Mesh_arrays& m)
     m.ring.insert(m.ring.end(), nb[i].begin(), nb[i].end());
     m.ring_begin[i + 1] = m.ring.size();
   }
-  double total = 0.;
-  std::size_t count = 0;
-  for(std::size_t i = 0; i < n; ++i)
-    for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
-      if(m.ring[k] > i)
-      {
-        total += (m.points[m.ring[k]] - m.points[i]).norm();
-        ++count;
-      }
-  m.mean_edge_length = count > 0 ? total / double(count) : 0.;
+  m.mean_edge_length = mean_ring_edge_length(m);
 }
 
 /// Copies a triangle face graph into arrays. Throws std::invalid_argument on a
