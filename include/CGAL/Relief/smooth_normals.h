@@ -32,7 +32,11 @@ struct Normal_smoothing_result : Stage_result
 /// the other normals are the smoothest field that agrees with the reliable ones
 /// (eq. (3)). The weights are derived from the mesh resolution so that the
 /// result does not depend on the number of vertices or on the length unit:
-/// shapes narrower than `smoothing_scale` count as relief.
+/// shapes narrower than `smoothing_scale` count as relief. On a mesh more than
+/// three times finer than 200 mean edge lengths along the bounding-box diagonal
+/// (and than a hundredth of `smoothing_scale`), eq. (1) is solved on a coarser
+/// sampling of the mesh that is no coarser than that, and the smoothed normals
+/// are interpolated back: its factor of a million vertices took 1.6 GB.
 ///
 /// @tparam TriangleMesh a model of `FaceListGraph`, with triangle faces
 /// @tparam VertexNormalMap a model of `WritablePropertyMap` with vertex descriptors as keys and `Vector_3` as values
