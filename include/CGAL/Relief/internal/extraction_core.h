@@ -27,6 +27,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -199,7 +200,17 @@ Solve_status coarse_smoothed_surface_normals(const Mesh_arrays& m, double scale,
 {
   const Coarse_sampling coarse = coarse_sampling(m, radius);
   std::vector<Vec3> coarse_normals;
-  const Solve_status status = smoothed_surface_normals_on_mesh(coarse.mesh, scale, solver, coarse_normals, nullptr);
+  Solve_status status;
+  // a solver of its own keeps the caller's analysis of the fine pattern, which the
+  // detail-scale search refactors between these calls (analysing it again each
+  // time made a textured 202,500-vertex case 35% slower)
+  if constexpr(std::is_default_constructible<Solver>::value)
+  {
+    Solver coarse_solver;
+    status = smoothed_surface_normals_on_mesh(coarse.mesh, scale, coarse_solver, coarse_normals, nullptr);
+  }
+  else
+    status = smoothed_surface_normals_on_mesh(coarse.mesh, scale, solver, coarse_normals, nullptr);
   if(status.success)
     smoothed_normals = interpolated_normals(m, coarse, coarse_normals, vertex_normals(m, m.points));
   return status;

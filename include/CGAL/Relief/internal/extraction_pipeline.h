@@ -491,6 +491,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
                                                    opt.reliable_erosion_rings, nullptr, solver, &smoothed_normals,
                                                    &bilaplacian);
   out.times.smooth_normals += clock.lap();
+  release_factor(solver); // each stage's factor goes back before the next stage's data
   if(!ns.status.success)
   {
     out.status = ns.status;
@@ -504,6 +505,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   const std::vector<char> anchors =
     base_anchors(m, ns.reliable, &out.anchored_on_reliable, out.detail_scale == 0., &anchored_off_background);
   out.status = reconstruct_base_core(m, ns.normals, anchors, out.base, solver);
+  release_factor(solver);
   // The refill keeps the boundary anchors only: on a closed part the region
   // grows into the background patch wherever the relief's foot reaches it.
   std::vector<char> fixed(n, 0);

@@ -142,9 +142,11 @@ public:
   }
 
   /// Frees the numerical factor and keeps CHOLMOD's analysis. The stages keep
-  /// one solver from system to system: without this, the factor of one system
-  /// (646 MB for the base at a million vertices) stays beside the next stage's
-  /// data until the next factorization.
+  /// one solver from system to system: without this, the factor of one stage's
+  /// system (646 MB for the base at a million vertices) stays beside the next
+  /// stage's data until the next factorization. Not after every solve: the
+  /// detail-scale search refactors one pattern, and allocating its factor anew
+  /// each time made a textured 202,500-vertex case 25 to 45% slower.
   void release_factor()
   {
     State& s = *m_state;
@@ -536,7 +538,6 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
         X(i, col) = v;
       }
   }
-  release_factor(solver);
   return status;
 }
 
