@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // A coarser sampling of a mesh for the low-pass of eq. (1) when the mesh is
-// much finer than the filter needs: seeds a few rings apart, each fine vertex
-// belonging to its nearest seed (in rings), the seeds joined where their
-// vertex sets touch. A field that varies only on the scale of the cut-off is
-// carried by the seeds and interpolated back.
+// much finer than the filter needs: seeds whose balls of a few rings are
+// disjoint, each fine vertex in the aggregate of the ball nearest to it (in
+// rings), the seeds joined where their aggregates touch. A field that varies
+// only on the scale of the cut-off is carried by the seeds and interpolated back.
 
 #ifndef CGAL_RELIEF_INTERNAL_COARSE_SAMPLING_H
 #define CGAL_RELIEF_INTERNAL_COARSE_SAMPLING_H

@@ -202,8 +202,8 @@ Solve_status coarse_smoothed_surface_normals(const Mesh_arrays& m, double scale,
   std::vector<Vec3> coarse_normals;
   Solve_status status;
   // a solver of its own keeps the caller's analysis of the fine pattern, which the
-  // detail-scale search refactors between these calls (analysing it again each
-  // time made a textured 202,500-vertex case 35% slower)
+  // detail-scale search refactors between these calls: a coarse system small
+  // enough for SimplicialLDLT would make the shared solver drop CHOLMOD's analysis
   if constexpr(std::is_default_constructible<Solver>::value)
   {
     Solver coarse_solver;
