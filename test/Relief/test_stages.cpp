@@ -242,6 +242,49 @@ TEST(ReconstructBaseSurface, PlaneBaseComesOutFlatUnderAPlateau)
   EXPECT_LT(worst, 0.2 * g.relief_height);
 }
 
+TEST(ReconstructBaseSurface, CoarseSamplingFindsTheSameHeights)
+{
+  namespace I = CGAL::Relief::internal;
+  for(RS::Base b : {RS::Base::plane, RS::Base::sphere, RS::Base::saddle})
+    for(RS::Shape shape : {RS::Shape::disc, RS::Shape::strokes})
+    {
+      RS::Ground_truth g = make_case(b, shape, false, true, 100);
+      I::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+      const I::Mesh_arrays& m = c.arrays;
+      const double scale = I::effective_smoothing_scale(m, 0.);
+      I::Default_solver solver;
+      std::vector<I::Vec3> smoothed;
+      ASSERT_TRUE(I::smoothed_surface_normals(m, scale, solver, smoothed).success);
+      std::vector<I::Vec3> fine;
+      ASSERT_TRUE(I::reconstruct_base_core(m, smoothed, m.on_border, fine, solver).success);
+      const std::vector<double> fine_heights = I::heights_core(m, fine);
+      for(int radius : {1, 2})
+      {
+        std::vector<I::Vec3> coarse;
+        ASSERT_TRUE(I::coarse_reconstructed_base(m, smoothed, m.on_border, radius, coarse, solver).success);
+        const std::vector<double> heights = I::heights_core(m, coarse);
+        double off = 0., fine_error = 0., coarse_error = 0.;
+        for(std::size_t v = 0; v < m.number_of_vertices(); ++v)
+        {
+          if(m.on_border[v])
+            ASSERT_EQ(coarse[v], m.points[v]) << "the border is the constraint";
+          off = std::max(off, std::abs(heights[v] - fine_heights[v]));
+          const double truth = g.height[c.number[v]];
+          fine_error += std::pow(fine_heights[v] - truth, 2);
+          coarse_error += std::pow(heights[v] - truth, 2);
+        }
+        // the first base only has to set the relief apart for the segmentation:
+        // as far from the truth as the fine solve's (RMS 6 to 21% of the relief
+        // height against 9 to 20%: the refinement refills it), and near it
+        // (measured within 0.8 to 12% everywhere)
+        const double count = double(m.number_of_vertices());
+        EXPECT_LT(std::sqrt(coarse_error / count), 1.15 * std::sqrt(fine_error / count))
+          << RS::name(b) << ", radius " << radius;
+        EXPECT_LT(off, 0.15 * g.relief_height) << RS::name(b) << ", radius " << radius;
+      }
+    }
+}
+
 TEST(ReconstructBaseSurface, ReportsAMissingAnchor)
 {
   Mesh sphere;
@@ -568,7 +611,12 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
     EXPECT_FALSE(large.linear_solver(rhs, x));
   }
   check(large, A2, true); // same pattern: the analysis is reused with the new values
-  check(large, B, true);  // another pattern: analysed anew
+  EXPECT_EQ(large.number_of_analyses(), 1u);
+  check(large, B, true); // another pattern: analysed anew
+  // the previous pattern's analysis is kept beside: the two alternate without a new one
+  check(large, A, true);
+  check(large, B, true);
+  EXPECT_EQ(large.number_of_analyses(), 2u);
   Solver small;           // the default threshold: these go to SimplicialLDLT
   check(small, A, false);
   // the threshold counts the whole matrix's entries, also when only its lower
@@ -589,6 +637,82 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
     EXPECT_FALSE(s->linear_solver(rhs, x));
   }
 #endif
+}
+
+TEST(CotangentBilaplacian, EqualsTheSparseProductOnTheFreeRows)
+{
+  namespace RI = CGAL::Relief::internal;
+  RS::Ground_truth g = make_case(RS::Base::sphere, RS::Shape::disc, false, true, 30);
+  RI::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+  const RI::Mesh_arrays& m = c.arrays;
+  const std::size_t n = m.number_of_vertices();
+  // free: the relief and a ring around it
+  std::vector<char> pinned(n, 1);
+  for(std::size_t v = 0; v < n; ++v)
+    if(g.label[c.number[v]] != 0)
+      pinned[v] = 0;
+  pinned = RI::dilate(m, pinned, 1, false);
+  auto edge = [&](std::size_t f, std::size_t k) {
+    const auto& t = m.faces[f];
+    return RI::Vec3(m.points[t[(k + 1) % 3]] - m.points[t[k]]);
+  };
+  const RI::Sparse A = RI::cotangent_bilaplacian(m, pinned, edge);
+  // C M^-1 C by Eigen's product, C and M from the whole mesh
+  std::vector<Eigen::Triplet<double> > t;
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(Eigen::Index(n));
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+  {
+    const auto& tri = m.faces[f];
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      const RI::Vec3 u = edge(f, (k + 2) % 3), v = -edge(f, (k + 1) % 3);
+      const double w = 0.5 * u.dot(v) / u.cross(v).norm();
+      const int a = int(tri[k]), b = int(tri[(k + 1) % 3]);
+      t.emplace_back(a, b, -w);
+      t.emplace_back(b, a, -w);
+      t.emplace_back(a, a, w);
+      t.emplace_back(b, b, w);
+    }
+    for(std::size_t v : tri)
+      mass[Eigen::Index(v)] += edge(f, 0).cross(edge(f, 1)).norm() / 6.;
+  }
+  RI::Sparse C{Eigen::Index(n), Eigen::Index(n)};
+  C.setFromTriplets(t.begin(), t.end());
+  // the masses relative to their mean over the free vertices and their rings
+  const std::vector<char> near = RI::dilate(m, [&] {
+    std::vector<char> free(n);
+    for(std::size_t v = 0; v < n; ++v)
+      free[v] = !pinned[v];
+    return free;
+  }(), 1);
+  double mean = 0.;
+  int counted = 0;
+  for(std::size_t v = 0; v < n; ++v)
+    if(near[v])
+    {
+      mean += mass[Eigen::Index(v)];
+      ++counted;
+    }
+  mean /= counted;
+  const Eigen::MatrixXd expected = Eigen::MatrixXd(C * (mean * mass.cwiseInverse()).asDiagonal() * C);
+  const Eigen::MatrixXd got = Eigen::MatrixXd(A);
+  const double scale = expected.cwiseAbs().maxCoeff();
+  std::size_t free_rows = 0;
+  for(std::size_t r = 0; r < n; ++r)
+  {
+    if(pinned[r])
+      continue;
+    ++free_rows;
+    for(std::size_t col = 0; col < n; ++col)
+    {
+      ASSERT_NEAR(got(Eigen::Index(r), Eigen::Index(col)), expected(Eigen::Index(r), Eigen::Index(col)), 1e-12 * scale)
+        << "row " << r << ", column " << col;
+      ASSERT_NEAR(got(Eigen::Index(col), Eigen::Index(r)), expected(Eigen::Index(col), Eigen::Index(r)), 1e-12 * scale)
+        << "column " << r << ", row " << col;
+    }
+  }
+  EXPECT_GT(free_rows, 20u);
+  EXPECT_LT(free_rows, n / 2);
 }
 
 TEST(DefaultSolver, PinnedSolveAddsTheDiagonalAsTheSumWould)

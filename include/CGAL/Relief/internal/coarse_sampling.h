@@ -152,56 +152,77 @@ inline Coarse_sampling coarse_sampling(const Mesh_arrays& m, int radius)
   return c;
 }
 
-/// Unit normals at the fine vertices from unit normals at the seeds: at each
-/// vertex, a least-squares linear fit in the tangent plane to the normals of its
-/// seed and of the seeds around it (weights exp(-d^2 / h^2), h the coarse edge
-/// length), which is exact for a field linear in position and so errs with the
-/// square of the seed spacing over the field's own scale. Where the seeds do not
-/// span the plane, their weighted mean; where no seed has a normal, `fallback`.
-inline std::vector<Vec3> interpolated_normals(const Mesh_arrays& m, const Coarse_sampling& c,
-                                              const std::vector<Vec3>& coarse_normals,
-                                              const std::vector<Vec3>& fallback)
+/// Values at the fine vertices from values at the seeds: at each vertex, a
+/// least-squares linear fit in the plane orthogonal to `up(v)` to the values of
+/// its seed and of the seeds around it (weights exp(-d^2 / h^2), h the coarse
+/// edge length), which is exact for a field linear in position and so errs with
+/// the square of the seed spacing over the field's own scale. Seeds without
+/// `has_value` take no part; where the others do not span the plane, their
+/// weighted mean; where none is left, false and `value` untouched.
+template <typename Up, typename Assign>
+void fit_in_tangent_planes(const Mesh_arrays& m, const Coarse_sampling& c, const std::vector<Vec3>& coarse_values,
+                           const std::vector<char>& has_value, const Up& up, const Assign& assign)
 {
   const Mesh_arrays& coarse = c.mesh;
   const double h2 = std::max(coarse.mean_edge_length * coarse.mean_edge_length, 1e-300);
-  std::vector<Vec3> out(m.number_of_vertices());
   for_each_index(m.number_of_vertices(), [&](std::size_t v) {
     const std::size_t a = c.aggregate[v];
-    out[v] = fallback[v];
     if(a == Coarse_sampling::none)
       return;
-    Vec3 up = coarse_normals[a].squaredNorm() > 0. ? coarse_normals[a] : fallback[v];
-    if(!(up.squaredNorm() > 0.))
+    const Vec3 normal = up(v);
+    if(!(normal.squaredNorm() > 0.))
       return;
-    const Vec3 t1 = up.unitOrthogonal(), t2 = up.cross(t1);
+    const Vec3 t1 = normal.unitOrthogonal(), t2 = normal.cross(t1);
     Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
-    Eigen::Matrix3d right = Eigen::Matrix3d::Zero(); // one column per coordinate of the normal
+    Eigen::Matrix3d right = Eigen::Matrix3d::Zero(); // one column per coordinate of the value
     Vec3 mean = Vec3::Zero();
     auto add = [&](std::size_t s) {
-      if(!(coarse_normals[s].squaredNorm() > 0.))
+      if(!has_value[s])
         return;
       const Vec3 d = coarse.points[s] - m.points[v];
       const double w = std::exp(-d.squaredNorm() / h2);
       const Vec3 basis(1., d.dot(t1), d.dot(t2));
       normal_matrix += w * basis * basis.transpose();
-      right += w * basis * coarse_normals[s].transpose();
-      mean += w * coarse_normals[s];
+      right += w * basis * coarse_values[s].transpose();
+      mean += w * coarse_values[s];
     };
     add(a);
     for(std::size_t k = coarse.ring_begin[a]; k < coarse.ring_begin[a + 1]; ++k)
       add(coarse.ring[k]);
     if(!(normal_matrix(0, 0) > 0.))
       return;
-    Vec3 fitted = mean;
+    Vec3 fitted = mean / normal_matrix(0, 0);
     // spanning the plane: the tangential moments are not degenerate against the weight
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal_matrix);
     const double det = normal_matrix.determinant();
     const double tangential = normal_matrix(1, 1) * normal_matrix(2, 2);
     if(ldlt.info() == Eigen::Success && ldlt.isPositive() && det > 1e-6 * normal_matrix(0, 0) * tangential)
       fitted = (ldlt.solve(right)).row(0).transpose();
-    if(fitted.squaredNorm() > 0.)
-      out[v] = fitted.normalized();
+    assign(v, fitted);
   });
+}
+
+/// Unit normals at the fine vertices from unit normals at the seeds (see
+/// fit_in_tangent_planes(), in the plane of the seed's normal); where no seed
+/// has a normal, `fallback`.
+inline std::vector<Vec3> interpolated_normals(const Mesh_arrays& m, const Coarse_sampling& c,
+                                              const std::vector<Vec3>& coarse_normals,
+                                              const std::vector<Vec3>& fallback)
+{
+  std::vector<char> has_normal(coarse_normals.size());
+  for(std::size_t s = 0; s < coarse_normals.size(); ++s)
+    has_normal[s] = coarse_normals[s].squaredNorm() > 0.;
+  std::vector<Vec3> out = fallback;
+  fit_in_tangent_planes(
+    m, c, coarse_normals, has_normal,
+    [&](std::size_t v) {
+      const std::size_t a = c.aggregate[v];
+      return has_normal[a] ? coarse_normals[a] : fallback[v];
+    },
+    [&](std::size_t v, const Vec3& fitted) {
+      if(fitted.squaredNorm() > 0.)
+        out[v] = fitted.normalized();
+    });
   return out;
 }
 

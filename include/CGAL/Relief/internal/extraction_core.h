@@ -395,6 +395,74 @@ Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>
     base, solver);
 }
 
+/// Section 3.2 on the coarse sampling with balls of `radius` rings (see
+/// coarse_sampling()), the base brought back to every free vertex by a linear
+/// fit in the tangent plane of its smoothed normal (see fit_in_tangent_planes());
+/// the `fixed` vertices keep their input positions. The base is integrated from
+/// the smoothed normals and varies on their scale, which the sampling resolves;
+/// the heights keep the input's finer detail. Fails where the seeds leave a free
+/// part without anchors (a patch of anchors narrower than a ball).
+template <typename Solver>
+Solve_status coarse_reconstructed_base(const Mesh_arrays& m, const std::vector<Vec3>& smoothed,
+                                       const std::vector<char>& fixed, int radius, std::vector<Vec3>& base,
+                                       Solver& solver)
+{
+  const Coarse_sampling c = coarse_sampling(m, radius);
+  const Mesh_arrays& coarse = c.mesh;
+  const std::size_t nc = coarse.number_of_vertices();
+  // a seed on no coarse face has no edge vector to follow: it is pinned and
+  // takes no part in the fit
+  std::vector<char> on_face(nc, 0);
+  for(const auto& f : coarse.faces)
+    for(std::size_t s : f)
+      on_face[s] = 1;
+  std::vector<Vec3> coarse_smoothed(nc);
+  std::vector<char> coarse_fixed(nc);
+  for(std::size_t s = 0; s < nc; ++s)
+  {
+    coarse_smoothed[s] = smoothed[c.seed[s]];
+    coarse_fixed[s] = fixed[c.seed[s]] || !on_face[s];
+  }
+  std::vector<Vec3> coarse_base;
+  const Solve_status status = reconstruct_base_core(coarse, coarse_smoothed, coarse_fixed, coarse_base, solver);
+  if(!status.success)
+    return status;
+  base = m.points;
+  fit_in_tangent_planes(
+    m, c, coarse_base, on_face, [&](std::size_t v) { return smoothed[v]; },
+    [&](std::size_t v, const Vec3& fitted) {
+      if(!fixed[v])
+        base[v] = fitted;
+    });
+  return status;
+}
+
+/// Section 3.2, on a coarse sampling when the mesh is finer than the smoothed
+/// normals need (see coarse_smoothing_radius(): the radius of eq. (1)'s), else on
+/// the mesh itself, as when the coarse seeds cannot anchor the base.
+template <typename Solver>
+Solve_status reconstructed_base(const Mesh_arrays& m, const std::vector<Vec3>& smoothed,
+                                const std::vector<char>& fixed, double smoothing_scale, std::vector<Vec3>& base,
+                                Solver& solver)
+{
+  const int radius = coarse_smoothing_radius(m, smoothing_scale);
+  if(radius > 0)
+  {
+    // as for eq. (1): a solver of its own keeps the caller's analysis
+    Solve_status status;
+    if constexpr(std::is_default_constructible<Solver>::value)
+    {
+      Solver coarse_solver;
+      status = coarse_reconstructed_base(m, smoothed, fixed, radius, base, coarse_solver);
+    }
+    else
+      status = coarse_reconstructed_base(m, smoothed, fixed, radius, base, solver);
+    if(status.success)
+      return status;
+  }
+  return reconstruct_base_core(m, smoothed, fixed, base, solver);
+}
+
 /// Eq. (1) with one weight for every vertex: the positions filtered with their
 /// cut-off at wavelength `scale` (see smooth_normals_core()), the border fixed.
 /// Detail narrower than `scale` (texture, scan noise) is removed; shapes wider
@@ -626,7 +694,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   // patch: the first fill stays, which the uniform operator keeps smoother
   // (the second inflated such a sphere by 0.06 where the first found nothing;
   // the clean closed spheres of the evaluation are pinned on 25% and more).
-  const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
+ const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
   if(10 * number_free > 9 * m.number_of_used_vertices())
     return status;
   for(std::size_t i = 0; i < n; ++i)
@@ -643,15 +711,15 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     const auto& tri = m.faces[f];
     return footprint(f, k, Vec3(input[tri[(k + 1) % 3]] - input[tri[k]]));
   });
-  Eigen::MatrixXd second = to_matrix(max_weighted_vertex_normals(m, input));
+ Eigen::MatrixXd second = to_matrix(max_weighted_vertex_normals(m, input));
   // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
   if(!solve_pinned(cotangent, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, second, solver).success)
     return status;
-  face_normals = mean_face_normals(m, second);
+ face_normals = mean_face_normals(m, second);
   std::vector<Vec3> refilled = input;
   if(integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, refilled, solver).success)
     base.swap(refilled);
-  return status;
+ return status;
 }
 
 /// The fits work in coordinates centred on the points and scaled by this, so
@@ -996,6 +1064,8 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
   std::vector<std::size_t> face_of;
   triangles.reserve(m.faces.size());
   auto P = [](const Vec3& v) { return K::Point_3(v.x(), v.y(), v.z()); };
+  // the triangles on each vertex, triangles_at[triangles_at_begin[i] ..]
+  std::vector<std::size_t> triangles_at_begin(n + 1, 0);
   for(std::size_t f = 0; f < m.faces.size(); ++f)
   {
     const auto& t = m.faces[f];
@@ -1003,15 +1073,44 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
       continue;
     triangles.emplace_back(P(base[t[0]]), P(base[t[1]]), P(base[t[2]]));
     face_of.push_back(f);
+    for(std::size_t corner : t)
+      ++triangles_at_begin[corner + 1];
+  }
+  for(std::size_t i = 0; i < n; ++i)
+    triangles_at_begin[i + 1] += triangles_at_begin[i];
+  std::vector<std::size_t> triangles_at(triangles_at_begin[n]);
+  {
+    std::vector<std::size_t> next(triangles_at_begin.begin(), triangles_at_begin.end() - 1);
+    for(std::size_t k = 0; k < triangles.size(); ++k)
+      for(std::size_t corner : m.faces[face_of[k]])
+        triangles_at[next[corner]++] = k;
   }
   Tree tree(triangles.begin(), triangles.end());
   // built here, not on the first query: the queries below run in parallel
   tree.build();
-  tree.accelerate_distance_queries();
+  const auto project = K().construct_projected_point_3_object();
   for_each_index(n, [&](std::size_t i) {
     if(m.valence(i) == 0 || (changed != nullptr && !(*changed)[i]))
       return;
-    const auto hit = tree.closest_point_and_primitive(P(m.points[i]));
+    // The search starts from the closest point on the vertex's own base
+    // triangles, which is the answer or near it: the tree then prunes almost
+    // everything. (CGAL's hints, a search tree of a point per triangle, took as
+    // long to build as the AABB tree: 2.4 s against 1.3 s at a million vertices.)
+    const K::Point_3 query = P(m.points[i]);
+    std::pair<K::Point_3, Iterator> hint(P(base[i]), triangles.cbegin());
+    double hint_distance = std::numeric_limits<double>::infinity();
+    for(std::size_t k = triangles_at_begin[i]; k < triangles_at_begin[i + 1]; ++k)
+    {
+      const Iterator triangle = triangles.cbegin() + std::ptrdiff_t(triangles_at[k]);
+      const K::Point_3 c = project(*triangle, query);
+      const double d = CGAL::squared_distance(query, c);
+      if(d < hint_distance)
+      {
+        hint_distance = d;
+        hint = std::make_pair(c, triangle);
+      }
+    }
+    const auto hit = tree.closest_point_and_primitive(query, hint);
     const Vec3 c(hit.first.x(), hit.first.y(), hit.first.z());
     const std::size_t f = face_of[std::size_t(hit.second - triangles.cbegin())];
     const auto& t = m.faces[f];

@@ -504,7 +504,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   std::vector<char> anchored_off_background;
   const std::vector<char> anchors =
     base_anchors(m, ns.reliable, &out.anchored_on_reliable, out.detail_scale == 0., &anchored_off_background);
-  out.status = reconstruct_base_core(m, ns.normals, anchors, out.base, solver);
+  out.status = reconstructed_base(m, ns.normals, anchors, smoothing_scale, out.base, solver);
   release_factor(solver);
   // The refill keeps the boundary anchors only: on a closed part the region
   // grows into the background patch wherever the relief's foot reaches it.

@@ -77,6 +77,9 @@ public:
     : m_state(std::make_shared<State>()), m_cholmod_from(cholmod_from_nonzeros)
   {}
 
+  /// How many patterns CHOLMOD has analysed (the rest reused an analysis).
+  std::size_t number_of_analyses() const { return m_state->analyses; }
+
   /// Whether the last successful factorization was CHOLMOD's.
   bool used_cholmod() const { return m_state->factored && m_state->cholmod != nullptr; }
 
@@ -97,7 +100,15 @@ public:
       return s.factored;
     }
     s.ldlt.reset();
-    if(!s.cholmod || !same_pattern(M))
+    if(s.cholmod && !same_pattern(s.analysed, M))
+    {
+      // The refill alternates two patterns (its bilaplacian and its Laplacian):
+      // the other one's analysis is kept beside, without its numerical factor.
+      s.cholmod->keep_analysis_only();
+      std::swap(s.cholmod, s.other);
+      std::swap(s.analysed, s.other_analysed);
+    }
+    if(!s.cholmod || !same_pattern(s.analysed, M))
     {
       s.cholmod.reset();
       s.cholmod = std::make_unique<Cholmod_factorization<Matrix::EigenType> >();
@@ -119,8 +130,9 @@ public:
         s.cholmod.reset();
         return false;
       }
-      s.outer.assign(M.outerIndexPtr(), M.outerIndexPtr() + M.outerSize() + 1);
-      s.inner.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
+      ++s.analyses;
+      s.analysed.outer.assign(M.outerIndexPtr(), M.outerIndexPtr() + M.outerSize() + 1);
+      s.analysed.inner.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
     }
     s.cholmod->factorize(M);
     s.factored = s.cholmod->info() == Eigen::Success;
@@ -172,21 +184,25 @@ public:
   }
 
 private:
+  struct Pattern
+  {
+    std::vector<Matrix::EigenType::StorageIndex> outer, inner;
+  };
   struct State
   {
     std::unique_ptr<Eigen::SimplicialLDLT<Matrix::EigenType> > ldlt;
-    std::unique_ptr<Cholmod_factorization<Matrix::EigenType> > cholmod;
-    std::vector<Matrix::EigenType::StorageIndex> outer, inner; // the pattern CHOLMOD analysed
+    std::unique_ptr<Cholmod_factorization<Matrix::EigenType> > cholmod, other;
+    Pattern analysed, other_analysed; // the patterns of `cholmod` and `other`
     bool factored = false;
+    std::size_t analyses = 0;
   };
 
-  bool same_pattern(const Matrix::EigenType& M) const
+  static bool same_pattern(const Pattern& p, const Matrix::EigenType& M)
   {
-    const State& s = *m_state;
-    return M.isCompressed() && M.rows() + 1 == Eigen::Index(s.outer.size()) &&
-           M.nonZeros() == Eigen::Index(s.inner.size()) &&
-           std::equal(s.outer.begin(), s.outer.end(), M.outerIndexPtr()) &&
-           std::equal(s.inner.begin(), s.inner.end(), M.innerIndexPtr());
+    return M.isCompressed() && M.rows() + 1 == Eigen::Index(p.outer.size()) &&
+           M.nonZeros() == Eigen::Index(p.inner.size()) &&
+           std::equal(p.outer.begin(), p.outer.end(), M.outerIndexPtr()) &&
+           std::equal(p.inner.begin(), p.inner.end(), M.innerIndexPtr());
   }
 
   std::shared_ptr<State> m_state;
@@ -225,22 +241,32 @@ inline Sparse uniform_laplacian(const Mesh_arrays& m)
   return L;
 }
 
-/// L^T L for the uniform Laplacian above, assembled column by column from the
-/// 2-rings: (L^T L)_ij = sum over k of L_ki L_kj, the k in increasing order in
-/// every entry, so that the matrix is exactly symmetric. A sparse product
-/// would cost several times more time and a transposed copy of L.
-inline Sparse bilaplacian(const Mesh_arrays& m)
+/// G^T G for an operator G with the pattern of the 1-rings (row k: `diagonal(k)`
+/// at k, `off_diagonal(k, r)` at ring slot r of k, zero for a vertex without a
+/// ring), assembled column by column from the 2-rings: (G^T G)_ij = sum over k
+/// of G_ki G_kj, the k in increasing order in every entry, so that the matrix
+/// is exactly symmetric. Only the columns in `columns`, when given, are
+/// assembled. A sparse product would cost several times more time and a
+/// transposed copy of G.
+template <typename Diagonal, typename Off_diagonal>
+Sparse ring_operator_normal_product(const Mesh_arrays& m, const Diagonal& diagonal, const Off_diagonal& off_diagonal,
+                                    const std::vector<char>* columns = nullptr)
 {
   const int n = static_cast<int>(m.number_of_vertices());
   std::vector<double> sum(std::size_t(n), 0.);
-  std::vector<int> seen(std::size_t(n), -1), columns;
-  // (L_k.)'s nonzeros: k itself (1) and its ring (-1 / valence)
-  auto coefficient = [&](std::size_t k, std::size_t j) {
-    return j == k ? 1. : -1. / double(m.valence(k));
+  std::vector<int> seen(std::size_t(n), -1), rows;
+  // G_ki for i in the ring of k: at the slot of i there (the ring is sorted)
+  auto at = [&](std::size_t k, std::size_t i) {
+    if(i == k)
+      return diagonal(k);
+    const auto slot = std::lower_bound(m.ring.begin() + std::ptrdiff_t(m.ring_begin[k]),
+                                       m.ring.begin() + std::ptrdiff_t(m.ring_begin[k + 1]), i);
+    return off_diagonal(k, std::size_t(slot - m.ring.begin()));
   };
   std::size_t estimate = 0;
   for(int i = 0; i < n; ++i)
-    estimate += 3 * m.valence(std::size_t(i)) + 1;
+    if(columns == nullptr || (*columns)[std::size_t(i)])
+      estimate += 3 * m.valence(std::size_t(i)) + 1;
   Sparse A(n, n);
   A.reserve(Eigen::Index(estimate));
   std::vector<std::size_t> around;
@@ -248,7 +274,9 @@ inline Sparse bilaplacian(const Mesh_arrays& m)
   {
     A.startVec(i);
     const std::size_t ui = std::size_t(i);
-    // the k with L_ki != 0: i and its ring (the ring is sorted)
+    if(columns != nullptr && !(*columns)[ui])
+      continue;
+    // the k with G_ki != 0: i and its ring (the ring is sorted)
     around.clear();
     bool placed = false;
     for(std::size_t r = m.ring_begin[ui]; r < m.ring_begin[ui + 1]; ++r)
@@ -262,27 +290,27 @@ inline Sparse bilaplacian(const Mesh_arrays& m)
     }
     if(!placed)
       around.push_back(ui);
-    columns.clear();
+    rows.clear();
     for(std::size_t k : around)
     {
       if(m.valence(k) == 0)
         continue;
-      const double cki = coefficient(k, ui);
-      auto add = [&](std::size_t j) {
+      const double cki = at(k, ui);
+      auto add = [&](std::size_t j, double ckj) {
         if(seen[j] != i)
         {
           seen[j] = i;
           sum[j] = 0.;
-          columns.push_back(int(j));
+          rows.push_back(int(j));
         }
-        sum[j] += cki * coefficient(k, j);
+        sum[j] += cki * ckj;
       };
-      add(k);
+      add(k, diagonal(k));
       for(std::size_t r = m.ring_begin[k]; r < m.ring_begin[k + 1]; ++r)
-        add(m.ring[r]);
+        add(m.ring[r], off_diagonal(k, r));
     }
-    std::sort(columns.begin(), columns.end());
-    for(int j : columns)
+    std::sort(rows.begin(), rows.end());
+    for(int j : rows)
       A.insertBack(j, i) = sum[std::size_t(j)];
   }
   A.finalize();
@@ -290,6 +318,13 @@ inline Sparse bilaplacian(const Mesh_arrays& m)
   // give the surplus back, since this matrix lives through the whole extraction
   A.data().squeeze();
   return A;
+}
+
+/// L^T L for the uniform Laplacian above.
+inline Sparse bilaplacian(const Mesh_arrays& m)
+{
+  return ring_operator_normal_product(
+    m, [](std::size_t) { return 1.; }, [&](std::size_t k, std::size_t) { return -1. / double(m.valence(k)); });
 }
 
 /// True when every connected set of free vertices touches a pinned one, i.e.
@@ -389,8 +424,13 @@ Sparse cotangent_bilaplacian(const Mesh_arrays& m, const std::vector<char>& pinn
       for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
         near[m.ring[k]] = 1;
     }
-  std::vector<Eigen::Triplet<double> > t;
-  std::vector<double> mass(n, 0.);
+  auto slot = [&](std::size_t a, std::size_t b) {
+    return std::size_t(std::lower_bound(m.ring.begin() + std::ptrdiff_t(m.ring_begin[a]),
+                                        m.ring.begin() + std::ptrdiff_t(m.ring_begin[a + 1]), b) -
+                       m.ring.begin());
+  };
+  // the stiffness C at the ring slots and on the diagonal
+  std::vector<double> stiffness(m.ring.size(), 0.), stiffness_diagonal(n, 0.), mass(n, 0.);
   for(std::size_t f = 0; f < m.faces.size(); ++f)
   {
     const auto& tri = m.faces[f];
@@ -404,11 +444,11 @@ Sparse cotangent_bilaplacian(const Mesh_arrays& m, const std::vector<char>& pinn
       const double sine = u.cross(v).norm(), cosine = u.dot(v);
       // a degenerate corner adds nothing rather than an infinite weight
       const double w = sine > 1e-12 * u.norm() * v.norm() ? 0.5 * cosine / sine : 0.;
-      const int a = int(tri[k]), b = int(tri[(k + 1) % 3]);
-      t.emplace_back(a, b, -w);
-      t.emplace_back(b, a, -w);
-      t.emplace_back(a, a, w);
-      t.emplace_back(b, b, w);
+      const std::size_t a = tri[k], b = tri[(k + 1) % 3];
+      stiffness[slot(a, b)] -= w;
+      stiffness[slot(b, a)] -= w;
+      stiffness_diagonal[a] += w;
+      stiffness_diagonal[b] += w;
     }
     const double third = e[0].cross(e[1]).norm() / 6.;
     for(std::size_t v : tri)
@@ -423,13 +463,16 @@ Sparse cotangent_bilaplacian(const Mesh_arrays& m, const std::vector<char>& pinn
       ++counted;
     }
   mean_mass = counted > 0 ? mean_mass / double(counted) : 1.;
-  Eigen::VectorXd inverse_mass = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  // C M^-1 C = G^T G with row k of G the row k of C over the square root of its mass
+  std::vector<double> row_scale(n, 0.);
   for(std::size_t i = 0; i < n; ++i)
     if(near[i] && mass[i] > 0.)
-      inverse_mass[static_cast<Eigen::Index>(i)] = mean_mass / mass[i];
-  Sparse C(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  C.setFromTriplets(t.begin(), t.end());
-  return Sparse(C * inverse_mass.asDiagonal() * C);
+      row_scale[i] = std::sqrt(mean_mass / mass[i]);
+  // the columns that meet a free row: within two rings of a free vertex
+  const std::vector<char> columns = dilate(m, near, 1);
+  return ring_operator_normal_product(
+    m, [&](std::size_t k) { return row_scale[k] * stiffness_diagonal[k]; },
+    [&](std::size_t k, std::size_t r) { return row_scale[k] * stiffness[r]; }, &columns);
 }
 
 /// Solves (A + diag(d)) X = B for the free rows of the n x 3 unknown X, the

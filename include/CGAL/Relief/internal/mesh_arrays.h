@@ -189,24 +189,35 @@ Mesh_arrays make_mesh_arrays(const Graph& g, VertexPointMap vpm, const Vertex_nu
 }
 
 /// Grows (or, with `grow == false`, shrinks) a vertex set by `rings` 1-rings.
+/// Ring by ring from the front only: the extraction grows sets by a dozen rings
+/// on meshes of a million vertices, where a pass over every vertex per ring
+/// cost more than the front itself.
 inline std::vector<char> dilate(const Mesh_arrays& m, std::vector<char> set, int rings, bool grow = true)
 {
   const char inside = grow ? 1 : 0;
-  for(int r = 0; r < rings; ++r)
-  {
-    std::vector<char> next = set;
-    for(std::size_t i = 0; i < set.size(); ++i)
-    {
-      if(set[i] == inside)
-        continue;
+  std::vector<std::size_t> front, next;
+  for(std::size_t i = 0; i < set.size() && rings > 0; ++i)
+    if(set[i] == inside)
       for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
-        if(set[m.ring[k]] == inside)
+        if(set[m.ring[k]] != inside)
         {
-          next[i] = inside;
+          front.push_back(i);
           break;
         }
-    }
-    set.swap(next);
+  for(int r = 0; r < rings && !front.empty(); ++r)
+  {
+    next.clear();
+    for(std::size_t i : front)
+      for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+      {
+        const std::size_t j = m.ring[k];
+        if(set[j] != inside)
+        {
+          set[j] = inside;
+          next.push_back(j);
+        }
+      }
+    front.swap(next);
   }
   return set;
 }
