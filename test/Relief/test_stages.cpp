@@ -639,6 +639,46 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
 #endif
 }
 
+TEST(Bilaplacian, BuiltOnDemandAndOnTheColumnsAPinnedSolveReads)
+{
+  namespace RI = CGAL::Relief::internal;
+  RS::Ground_truth g = make_case(RS::Base::saddle, RS::Shape::ring, false, true, 30);
+  RI::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+  const RI::Mesh_arrays& m = c.arrays;
+  const std::size_t n = m.number_of_vertices();
+  const RI::Sparse whole = RI::bilaplacian(m);
+  const RI::Bilaplacian_on_demand on_demand(m);
+  EXPECT_EQ(on_demand.if_built(), nullptr);
+  const RI::Sparse& built = on_demand();
+  ASSERT_EQ(on_demand.if_built(), &built);
+  EXPECT_EQ((built - whole).norm(), 0.);
+  // pinned outside the relief: the columns within two rings of a free vertex, exactly
+  std::vector<char> pinned(n), free(n);
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    pinned[v] = g.label[c.number[v]] == 0;
+    free[v] = !pinned[v];
+  }
+  RI::Sparse own;
+  const RI::Sparse& part = RI::given_or_built_bilaplacian(m, nullptr, own, &pinned);
+  const std::vector<char> read = RI::dilate(m, free, 2);
+  std::size_t empty = 0;
+  for(Eigen::Index col = 0; col < Eigen::Index(n); ++col)
+  {
+    const Eigen::VectorXd expected = read[std::size_t(col)] ? Eigen::VectorXd(whole.col(col))
+                                                            : Eigen::VectorXd::Zero(Eigen::Index(n));
+    ASSERT_EQ((Eigen::VectorXd(part.col(col)) - expected).norm(), 0.) << "column " << col;
+    empty += part.col(col).nonZeros() == 0;
+  }
+  EXPECT_GT(empty, n / 4); // far from the relief nothing is assembled
+  // the pinned solve is the one on the whole matrix, to the bit
+  Eigen::MatrixXd X = Eigen::MatrixXd::Random(Eigen::Index(n), 3), Y = X;
+  RI::Default_solver solver;
+  ASSERT_TRUE(RI::solve_pinned(whole, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, X, solver).success);
+  ASSERT_TRUE(RI::solve_pinned(part, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, Y, solver).success);
+  EXPECT_EQ((X - Y).norm(), 0.);
+}
+
 TEST(CotangentBilaplacian, EqualsTheSparseProductOnTheFreeRows)
 {
   namespace RI = CGAL::Relief::internal;

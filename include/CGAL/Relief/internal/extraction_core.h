@@ -106,14 +106,59 @@ inline int rings_spanning_width(const Mesh_arrays& m, int requested)
 }
 
 /// L^T L depends on the connectivity only: callers that solve repeatedly pass
-/// it in; otherwise it is built into `own`.
-inline const Sparse& given_or_built_bilaplacian(const Mesh_arrays& m, const Sparse* given, Sparse& own)
+/// it in; otherwise it is built into `own`, with the columns that a solve
+/// pinned on `pinned` reads only (within two rings of a free vertex), when given.
+inline const Sparse& given_or_built_bilaplacian(const Mesh_arrays& m, const Sparse* given, Sparse& own,
+                                                const std::vector<char>* pinned = nullptr)
 {
   if(given != nullptr)
     return *given;
-  own = bilaplacian(m);
+  if(pinned == nullptr)
+    own = bilaplacian(m);
+  else
+  {
+    std::vector<char> columns(m.number_of_vertices());
+    for(std::size_t i = 0; i < columns.size(); ++i)
+      columns[i] = !(*pinned)[i];
+    columns = dilate(m, columns, 2);
+    own = ring_operator_normal_product(
+      m, [](std::size_t) { return 1.; }, [&](std::size_t k, std::size_t) { return -1. / double(m.valence(k)); },
+      &columns);
+  }
   return own;
 }
+
+/// L^T L of a mesh, assembled when first asked for. On a mesh finer than the
+/// reference sampling, eq. (1) and the first base are solved on a coarse
+/// sampling, and without fine detail to remove the refill reads the rows of
+/// its region only: the whole matrix (2.4 s and 240 MB at a million vertices)
+/// is then never needed.
+class Bilaplacian_on_demand
+{
+public:
+  explicit Bilaplacian_on_demand(const Mesh_arrays& m)
+    : m_mesh(&m)
+  {}
+
+  /// the whole matrix, built on the first call (not thread-safe)
+  const Sparse& operator()() const
+  {
+    if(!m_built)
+    {
+      m_matrix = bilaplacian(*m_mesh);
+      m_built = true;
+    }
+    return m_matrix;
+  }
+
+  /// the whole matrix when it was built, else nullptr
+  const Sparse* if_built() const { return m_built ? &m_matrix : nullptr; }
+
+private:
+  const Mesh_arrays* m_mesh;
+  mutable Sparse m_matrix;
+  mutable bool m_built = false;
+};
 
 /// Eq. (1): the positions that minimise ||L X||^2 + sum_i weight_i ||x_i - p_i||^2,
 /// the border and isolated vertices fixed.
@@ -231,6 +276,15 @@ Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver
   return coarse_smoothed_surface_normals(m, scale, radius, solver, smoothed_normals);
 }
 
+/// As above, the fine mesh's L^T L asked for only when it is solved on.
+template <typename Solver>
+Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver& solver,
+                                      std::vector<Vec3>& smoothed_normals, const Bilaplacian_on_demand& bilaplacian)
+{
+  const Sparse* fine = coarse_smoothing_radius(m, scale) == 0 ? &bilaplacian() : nullptr;
+  return smoothed_surface_normals(m, scale, solver, smoothed_normals, fine);
+}
+
 /// The vertices whose normal is within `reliable_cosine` of the smoothed one.
 inline std::vector<char> normals_agreeing(const Mesh_arrays& m, const std::vector<Vec3>& normals,
                                           const std::vector<Vec3>& smoothed_normals, double reliable_cosine)
@@ -251,13 +305,11 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
   const std::size_t n = m.number_of_vertices();
   const std::vector<Vec3> normals = vertex_normals(m, m.points);
   std::vector<Vec3> smoothed_normals;
-  Sparse own;
-  const Sparse& A = given_or_built_bilaplacian(m, bilaplacian, own);
   if(precomputed_smoothed != nullptr)
     smoothed_normals = *precomputed_smoothed;
   else
   {
-    out.status = smoothed_surface_normals(m, scale, solver, smoothed_normals, &A);
+    out.status = smoothed_surface_normals(m, scale, solver, smoothed_normals, bilaplacian);
     if(!out.status.success)
       return out;
   }
@@ -280,6 +332,8 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
     out.status.reason = "no reliable normals anchor part of the surface (the whole region looks like relief)";
     return out;
   }
+  Sparse own;
+  const Sparse& A = given_or_built_bilaplacian(m, bilaplacian, own, &reliable);
   out.status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), reliable, N, solver);
   if(!out.status.success)
     return out;
@@ -651,7 +705,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   if(!status.success)
     return status;
   Sparse own;
-  const Sparse& A = given_or_built_bilaplacian(m, bilaplacian, own);
+  const Sparse& A = given_or_built_bilaplacian(m, bilaplacian, own, &pinned);
   if(fill_positions)
   {
     Eigen::MatrixXd X = to_matrix(base);

@@ -119,15 +119,15 @@ inline double widest_detail_scale(double spacing, double smoothing_scale)
 /// `points` receives the positions of `m` low-passed at `scale`, from `cache`
 /// when it has them (which then keeps them).
 template <typename Solver>
-Solve_status cached_low_pass(const Mesh_arrays& m, double scale, const Sparse& bilaplacian, Solver& solver,
-                             Detail_cache& cache, std::vector<Vec3>& points)
+Solve_status cached_low_pass(const Mesh_arrays& m, double scale, const Bilaplacian_on_demand& bilaplacian,
+                             Solver& solver, Detail_cache& cache, std::vector<Vec3>& points)
 {
   if(cache.positions.count(scale) > 0)
   {
     points = cache.positions.at(scale);
     return Solve_status();
   }
-  const Solve_status status = low_pass_positions(m, scale, points, solver, bilaplacian);
+  const Solve_status status = low_pass_positions(m, scale, points, solver, bilaplacian());
   if(status.success)
     cache.positions[scale] = points;
   return status;
@@ -137,7 +137,7 @@ Solve_status cached_low_pass(const Mesh_arrays& m, double scale, const Sparse& b
 /// surface low-passed at `scale`, from `cache` when it has them.
 template <typename Solver>
 Solve_status cached_smoothed_normals(const Mesh_arrays& low, double scale, double smoothing_scale,
-                                     const Sparse& bilaplacian, Solver& solver, Detail_cache& cache,
+                                     const Bilaplacian_on_demand& bilaplacian, Solver& solver, Detail_cache& cache,
                                      std::vector<Vec3>& normals)
 {
   if(cache.has_normals(smoothing_scale, scale))
@@ -145,7 +145,7 @@ Solve_status cached_smoothed_normals(const Mesh_arrays& low, double scale, doubl
     normals = cache.normals.at(scale);
     return Solve_status();
   }
-  const Solve_status status = smoothed_surface_normals(low, smoothing_scale, solver, normals, &bilaplacian);
+  const Solve_status status = smoothed_surface_normals(low, smoothing_scale, solver, normals, bilaplacian);
   if(status.success)
     cache.keep_normals(smoothing_scale, scale, normals);
   return status;
@@ -163,12 +163,15 @@ constexpr Eigen::Index side_by_side_below = 1000000;
 /// that fails is left out, for the search to compute and report.
 template <typename Solver>
 void cache_candidates_side_by_side(const Mesh_arrays& m, const std::vector<double>& candidates,
-                                   double smoothing_scale, const Sparse& bilaplacian, Detail_cache& cache)
+                                   double smoothing_scale, const Bilaplacian_on_demand& bilaplacian,
+                                   Detail_cache& cache)
 {
 #ifdef CGAL_LINKED_WITH_TBB
   if constexpr(std::is_default_constructible<Solver>::value)
   {
-    if(bilaplacian.nonZeros() >= side_by_side_below)
+    // built before the tasks, which share it
+    const Sparse& A = bilaplacian();
+    if(A.nonZeros() >= side_by_side_below)
       return;
     std::vector<double> missing;
     for(double c : candidates)
@@ -188,9 +191,9 @@ void cache_candidates_side_by_side(const Mesh_arrays& m, const std::vector<doubl
           const auto known = cache.positions.find(missing[k]); // read only while the tasks run
           if(known != cache.positions.end())
             low.points = known->second;
-          else if(!low_pass_positions(m, missing[k], low.points, solver, bilaplacian).success)
+          else if(!low_pass_positions(m, missing[k], low.points, solver, A).success)
             continue;
-          solved[k] = smoothed_surface_normals(low, smoothing_scale, solver, normals[k], &bilaplacian).success;
+          solved[k] = smoothed_surface_normals(low, smoothing_scale, solver, normals[k], &A).success;
           points[k] = std::move(low.points);
         }
       },
@@ -228,8 +231,9 @@ void cache_candidates_side_by_side(const Mesh_arrays& m, const std::vector<doubl
 /// everywhere and flatten a curved base with the texture.
 template <typename Solver>
 Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options& opt, double smoothing_scale,
-                                 const std::vector<Vec3>& input_smoothed_normals, const Sparse& bilaplacian,
-                                 Solver& solver, double& scale, std::vector<Vec3>& filtered,
+                                 const std::vector<Vec3>& input_smoothed_normals,
+                                 const Bilaplacian_on_demand& bilaplacian, Solver& solver, double& scale,
+                                 std::vector<Vec3>& filtered,
                                  std::vector<Vec3>& smoothed_normals,
                                  Detail_cache& cache, bool& coherent)
 {
@@ -427,7 +431,7 @@ inline void add_warnings(const Mesh_arrays& m, Extraction_output& out)
 
 template <typename Solver>
 Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_options& opt, double smoothing_scale,
-                                   const Sparse& bilaplacian, Solver& solver, const Progress& progress,
+                                   const Bilaplacian_on_demand& bilaplacian, Solver& solver, const Progress& progress,
                                    Detail_cache& cache)
 {
   Extraction_output out;
@@ -444,7 +448,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   if(opt.detail_scale <= 0.)
   {
     say("smoothing normals");
-    out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, &bilaplacian);
+    out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, bilaplacian);
     if(!out.status.success)
       return out;
   }
@@ -489,7 +493,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
 
   Normal_smoothing_output ns = smooth_normals_core(m, smoothing_scale, opt.reliable_normal_cosine,
                                                    opt.reliable_erosion_rings, nullptr, solver, &smoothed_normals,
-                                                   &bilaplacian);
+                                                   bilaplacian.if_built());
   out.times.smooth_normals += clock.lap();
   release_factor(solver); // each stage's factor goes back before the next stage's data
   if(!ns.status.success)
@@ -605,8 +609,9 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
       final_round = true;
     std::vector<Vec3> base = input.points;
     const Solve_status s =
-      smooth_fill ? smoothing_fill_core(input, region, base, solver, bilaplacian, data_weight, fixed, band_rings)
-                  : fill_base_core(input, region, base, solver, !final_round, &bilaplacian, &fixed, &filled_normals);
+      smooth_fill ? smoothing_fill_core(input, region, base, solver, bilaplacian(), data_weight, fixed, band_rings)
+                  : fill_base_core(input, region, base, solver, !final_round, bilaplacian.if_built(), &fixed,
+                                   &filled_normals);
     if(!s.success)
     {
       out.status = s;
@@ -720,7 +725,7 @@ inline double relief_separation(const Extraction_output& out)
 /// where it is right, its separation then being the lower.
 template <typename Solver>
 void try_finer_detail_scale(const Mesh_arrays& input, const Extraction_options& opt, double smoothing_scale,
-                            const Sparse& bilaplacian, Solver& solver, const Progress& progress,
+                            const Bilaplacian_on_demand& bilaplacian, Solver& solver, const Progress& progress,
                             Detail_cache& cache, Extraction_output& out, Stage_times& spent)
 {
   if(!out.status.success || out.detail_scale <= 0. || out.segmentation.number_of_relief == 0 ||
@@ -782,10 +787,8 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   Extraction_options opt = given;
   opt.reliable_erosion_rings = rings_spanning_width(input, given.reliable_erosion_rings);
   opt.region_dilation_rings = rings_spanning_width(input, given.region_dilation_rings);
-  // L^T L depends on the connectivity only: built once for every system
-  Stopwatch clock;
-  const Sparse bilaplacian = internal::bilaplacian(input);
-  const double build_seconds = clock.lap();
+  // L^T L depends on the connectivity only: built once, when a system needs it
+  const Bilaplacian_on_demand bilaplacian(input);
   const double lowest_scale = 16. * input.mean_edge_length;
   const std::size_t used = input.number_of_used_vertices();
   // only a surface without boundary may be run again; the low-passed positions
@@ -795,7 +798,6 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
   Detail_cache cache;
   cache.keep_every_position = may_lower;
   Stage_times spent;
-  spent.smooth_normals = build_seconds;
   for(;;)
   {
     Extraction_output out =
