@@ -44,8 +44,9 @@ using Sparse = Eigen::SparseMatrix<double>;
 /// beyond, where its smaller factor is worth its slower analysis (the
 /// bilaplacian at a million vertices, 19M nonzeros: equal total time, 1.35 GB of
 /// factor against 1.9 GB; the Laplacian there, 7M nonzeros: 12.2 s against 8.1 s).
-/// A matrix with the pattern of the previous one reuses its analysis (the
-/// detail-scale search refactors one pattern with other weights).
+/// A matrix with the pattern of one of the last two analysed reuses its
+/// analysis (the detail-scale search refactors one pattern with other weights;
+/// the refill alternates two).
 /// Copies share the factorization, as with `CGAL::Eigen_solver_traits`.
 /// Eigen's CHOLMOD factorization that can give its numerical factor back and
 /// keep the analysis, so that a later matrix of the same pattern is factored
