@@ -158,7 +158,7 @@ inline Coarse_sampling coarse_sampling(const Mesh_arrays& m, int radius)
 /// edge length), which is exact for a field linear in position and so errs with
 /// the square of the seed spacing over the field's own scale. Seeds without
 /// `has_value` take no part; where the others do not span the plane, their
-/// weighted mean; where none is left, false and `value` untouched.
+/// weighted mean; where none is left, `assign` is not called.
 template <typename Up, typename Assign>
 void fit_in_tangent_planes(const Mesh_arrays& m, const Coarse_sampling& c, const std::vector<Vec3>& coarse_values,
                            const std::vector<char>& has_value, const Up& up, const Assign& assign)

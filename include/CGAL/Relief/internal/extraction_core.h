@@ -121,9 +121,7 @@ inline const Sparse& given_or_built_bilaplacian(const Mesh_arrays& m, const Spar
     for(std::size_t i = 0; i < columns.size(); ++i)
       columns[i] = !(*pinned)[i];
     columns = dilate(m, columns, 2);
-    own = ring_operator_normal_product(
-      m, [](std::size_t) { return 1.; }, [&](std::size_t k, std::size_t) { return -1. / double(m.valence(k)); },
-      &columns);
+    own = bilaplacian(m, &columns);
   }
   return own;
 }
@@ -159,6 +157,24 @@ private:
   mutable Sparse m_matrix;
   mutable bool m_built = false;
 };
+
+/// Runs `solve` on a coarse sampling's system with a solver of its own when one
+/// can be made, else with `solver`: the caller's solver keeps its analysis of
+/// the fine pattern, which the detail-scale search refactors between these
+/// calls (a coarse system small enough for SimplicialLDLT would make the shared
+/// solver drop CHOLMOD's analysis).
+template <typename Solver, typename Solve>
+Solve_status solve_with_own_solver(Solver& solver, const Solve& solve)
+{
+  if constexpr(std::is_default_constructible<Solver>::value)
+  {
+    (void)solver;
+    Solver own;
+    return solve(own);
+  }
+  else
+    return solve(solver);
+}
 
 /// Eq. (1): the positions that minimise ||L X||^2 + sum_i weight_i ||x_i - p_i||^2,
 /// the border and isolated vertices fixed.
@@ -245,17 +261,9 @@ Solve_status coarse_smoothed_surface_normals(const Mesh_arrays& m, double scale,
 {
   const Coarse_sampling coarse = coarse_sampling(m, radius);
   std::vector<Vec3> coarse_normals;
-  Solve_status status;
-  // a solver of its own keeps the caller's analysis of the fine pattern, which the
-  // detail-scale search refactors between these calls: a coarse system small
-  // enough for SimplicialLDLT would make the shared solver drop CHOLMOD's analysis
-  if constexpr(std::is_default_constructible<Solver>::value)
-  {
-    Solver coarse_solver;
-    status = smoothed_surface_normals_on_mesh(coarse.mesh, scale, coarse_solver, coarse_normals, nullptr);
-  }
-  else
-    status = smoothed_surface_normals_on_mesh(coarse.mesh, scale, solver, coarse_normals, nullptr);
+  const Solve_status status = solve_with_own_solver(solver, [&](auto& coarse_solver) {
+    return smoothed_surface_normals_on_mesh(coarse.mesh, scale, coarse_solver, coarse_normals, nullptr);
+  });
   if(status.success)
     smoothed_normals = interpolated_normals(m, coarse, coarse_normals, vertex_normals(m, m.points));
   return status;
@@ -500,20 +508,10 @@ Solve_status reconstructed_base(const Mesh_arrays& m, const std::vector<Vec3>& s
                                 Solver& solver)
 {
   const int radius = coarse_smoothing_radius(m, smoothing_scale);
-  if(radius > 0)
-  {
-    // as for eq. (1): a solver of its own keeps the caller's analysis
-    Solve_status status;
-    if constexpr(std::is_default_constructible<Solver>::value)
-    {
-      Solver coarse_solver;
-      status = coarse_reconstructed_base(m, smoothed, fixed, radius, base, coarse_solver);
-    }
-    else
-      status = coarse_reconstructed_base(m, smoothed, fixed, radius, base, solver);
-    if(status.success)
-      return status;
-  }
+  if(radius > 0 && solve_with_own_solver(solver, [&](auto& coarse_solver) {
+       return coarse_reconstructed_base(m, smoothed, fixed, radius, base, coarse_solver);
+     }).success)
+    return Solve_status();
   return reconstruct_base_core(m, smoothed, fixed, base, solver);
 }
 
@@ -748,7 +746,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   // patch: the first fill stays, which the uniform operator keeps smoother
   // (the second inflated such a sphere by 0.06 where the first found nothing;
   // the clean closed spheres of the evaluation are pinned on 25% and more).
- const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
+  const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
   if(10 * number_free > 9 * m.number_of_used_vertices())
     return status;
   for(std::size_t i = 0; i < n; ++i)
@@ -765,15 +763,15 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     const auto& tri = m.faces[f];
     return footprint(f, k, Vec3(input[tri[(k + 1) % 3]] - input[tri[k]]));
   });
- Eigen::MatrixXd second = to_matrix(max_weighted_vertex_normals(m, input));
+  Eigen::MatrixXd second = to_matrix(max_weighted_vertex_normals(m, input));
   // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
   if(!solve_pinned(cotangent, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, second, solver).success)
     return status;
- face_normals = mean_face_normals(m, second);
+  face_normals = mean_face_normals(m, second);
   std::vector<Vec3> refilled = input;
   if(integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, refilled, solver).success)
     base.swap(refilled);
- return status;
+  return status;
 }
 
 /// The fits work in coordinates centred on the points and scaled by this, so

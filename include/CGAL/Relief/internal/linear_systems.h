@@ -321,11 +321,12 @@ Sparse ring_operator_normal_product(const Mesh_arrays& m, const Diagonal& diagon
   return A;
 }
 
-/// L^T L for the uniform Laplacian above.
-inline Sparse bilaplacian(const Mesh_arrays& m)
+/// L^T L for the uniform Laplacian above (only the columns in `columns`, when given).
+inline Sparse bilaplacian(const Mesh_arrays& m, const std::vector<char>* columns = nullptr)
 {
   return ring_operator_normal_product(
-    m, [](std::size_t) { return 1.; }, [&](std::size_t k, std::size_t) { return -1. / double(m.valence(k)); });
+    m, [](std::size_t) { return 1.; }, [&](std::size_t k, std::size_t) { return -1. / double(m.valence(k)); },
+    columns);
 }
 
 /// True when every connected set of free vertices touches a pinned one, i.e.
