@@ -71,20 +71,19 @@ void BM_Extraction(benchmark::State& state)
 {
   const RS::Ground_truth& truth = scene(int(state.range(0))).truth;
   const Mesh& m = truth.mesh;
-  CGAL::Relief::Extraction_times times;
-  // a time is only worth reporting for a right answer
-  double iou = 0., base_error = 1.;
+  CGAL::Relief::Extraction_result<Mesh> r;
   for(auto _ : state)
   {
-    const auto r = CGAL::Relief::extract_relief(m);
+    r = CGAL::Relief::extract_relief(m);
     if(!r.success)
       state.SkipWithError(r.message.c_str());
-    times = r.times;
-    iou = RS::label_iou(r.is_relief, truth.label);
-    base_error = RS::base_rms_error(truth.base, r.base_points, truth.label) / truth.relief_height;
   }
-  state.counters["iou"] = iou;
-  state.counters["base_error"] = base_error;
+  // A time is only worth reporting for a right answer. The score is taken
+  // outside the timed loop: its search tree over the true base alone takes
+  // seconds at a million vertices.
+  const CGAL::Relief::Extraction_times& times = r.times;
+  state.counters["iou"] = RS::label_iou(r.is_relief, truth.label);
+  state.counters["base_error"] = RS::base_rms_error(truth.base, r.base_points, truth.label) / truth.relief_height;
   state.counters["vertices"] = double(m.number_of_vertices());
   state.counters["s_remove_detail"] = times.remove_detail;
   state.counters["s_smooth_normals"] = times.smooth_normals;

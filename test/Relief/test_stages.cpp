@@ -206,6 +206,58 @@ TEST(SmoothNormals, CoarseSamplingCarriesTheLowPass)
   EXPECT_EQ(I::coarse_smoothing_radius(fine, 300. * fine.mean_edge_length), 1);
 }
 
+TEST(SmoothNormals, CoarseSamplingFillsTheUnreliableNormals)
+{
+  namespace I = CGAL::Relief::internal;
+  for(RS::Base b : {RS::Base::plane, RS::Base::sphere, RS::Base::saddle})
+    for(RS::Shape shape : {RS::Shape::disc, RS::Shape::strokes})
+    {
+      RS::Ground_truth g = make_case(b, shape, false, true, 100);
+      I::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+      const I::Mesh_arrays& m = c.arrays;
+      const double scale = I::effective_smoothing_scale(m, 0.);
+      I::Default_solver solver;
+      // at the suites' sampling eq. (3) is solved on the mesh itself
+      const I::Normal_smoothing_output fine = I::smooth_normals_core(m, scale, 0.99, 2, nullptr, solver);
+      ASSERT_TRUE(fine.status.success);
+      const std::vector<I::Vec3> normals = I::vertex_normals(m, m.points);
+      for(int radius : {1, 2})
+      {
+        std::vector<I::Vec3> coarse;
+        ASSERT_TRUE(
+          I::coarse_filled_normals(m, I::coarse_sampling(m, radius), fine.reliable, normals, solver, coarse).success);
+        // mean angles in degrees over the unreliable vertices: coarse to fine, and
+        // either to the true base normal
+        double mean = 0., fine_off = 0., coarse_off = 0.;
+        std::size_t unreliable = 0;
+        for(std::size_t v = 0; v < m.number_of_vertices(); ++v)
+        {
+          if(fine.reliable[v])
+          {
+            ASSERT_LT((coarse[v] - fine.normals[v]).norm(), 1e-12) << "a reliable normal is a constraint";
+            continue;
+          }
+          ++unreliable;
+          mean += std::acos(std::min(1., fine.normals[v].dot(coarse[v])));
+          const auto t = CGAL::Polygon_mesh_processing::compute_vertex_normal(c.number[v], g.base);
+          const I::Vec3 truth(t.x(), t.y(), t.z());
+          fine_off += std::acos(std::min(1., fine.normals[v].dot(truth)));
+          coarse_off += std::acos(std::min(1., coarse[v].dot(truth)));
+        }
+        ASSERT_GT(unreliable, 0u);
+        const double degrees = 180. / CGAL_PI / double(unreliable);
+        mean *= degrees;
+        fine_off *= degrees;
+        coarse_off *= degrees;
+        // measured: 0 on the plane (the fill is its normal), 0.31 to 0.43 degrees
+        // from the fine fill on the sphere and saddle, 0.43 to 0.52 from the true
+        // base normal against the fine fill's 0.31 to 0.35
+        EXPECT_LT(mean, 0.6) << RS::name(b) << ", radius " << radius;
+        EXPECT_LT(coarse_off, fine_off + 0.25) << RS::name(b) << ", radius " << radius;
+      }
+    }
+}
+
 TEST(SmoothNormals, ReliableSetExcludesTheRelief)
 {
   RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::ring);
@@ -261,7 +313,8 @@ TEST(ReconstructBaseSurface, CoarseSamplingFindsTheSameHeights)
       for(int radius : {1, 2})
       {
         std::vector<I::Vec3> coarse;
-        ASSERT_TRUE(I::coarse_reconstructed_base(m, smoothed, m.on_border, radius, coarse, solver).success);
+        ASSERT_TRUE(
+          I::coarse_reconstructed_base(m, smoothed, m.on_border, I::coarse_sampling(m, radius), coarse, solver).success);
         const std::vector<double> heights = I::heights_core(m, coarse);
         double off = 0., fine_error = 0., coarse_error = 0.;
         for(std::size_t v = 0; v < m.number_of_vertices(); ++v)

@@ -36,7 +36,9 @@ struct Normal_smoothing_result : Stage_result
 /// three times finer than 200 mean edge lengths along the bounding-box diagonal
 /// (and than a hundredth of `smoothing_scale`), eq. (1) is solved on a coarser
 /// sampling of the mesh that is no coarser than that, and the smoothed normals
-/// are interpolated back: its factor of a million vertices took 1.6 GB.
+/// are interpolated back: its factor of a million vertices took 1.6 GB. Eq. (3)
+/// is then solved on the same sampling, the unreliable vertices taking the
+/// normals fitted to their seeds' (the reliable ones keep theirs).
 ///
 /// @tparam TriangleMesh a model of `FaceListGraph`, with triangle faces
 /// @tparam VertexNormalMap a model of `WritablePropertyMap` with vertex descriptors as keys and `Vector_3` as values

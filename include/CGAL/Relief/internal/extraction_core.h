@@ -252,6 +252,22 @@ inline int coarse_smoothing_radius(const Mesh_arrays& m, double scale)
   return int(std::min(std::floor(spacing / m.mean_edge_length + 1e-9), 1e6)) / 3;
 }
 
+/// The coarse sampling on which eq. (1) with cut-off `scale` is solved over `m`:
+/// `given` when there is one, else built into `own` when the mesh is finer than
+/// the cut-off needs (see coarse_smoothing_radius()); null when it is not. The
+/// stages after eq. (1) work on the same sampling of the same surface.
+inline const Coarse_sampling* coarse_sampling_for(const Mesh_arrays& m, double scale, const Coarse_sampling* given,
+                                                  Coarse_sampling& own)
+{
+  if(given != nullptr)
+    return given;
+  const int radius = coarse_smoothing_radius(m, scale);
+  if(radius == 0)
+    return nullptr;
+  own = coarse_sampling(m, radius);
+  return &own;
+}
+
 /// Eq. (1) (see smoothed_surface_normals_on_mesh()) on the coarse sampling
 /// with balls of `radius` rings (see coarse_sampling()), the smoothed normals
 /// brought back to every vertex (see interpolated_normals()).
@@ -303,11 +319,58 @@ inline std::vector<char> normals_agreeing(const Mesh_arrays& m, const std::vecto
   return agree;
 }
 
+/// Eq. (3) on the coarse sampling `c` (see coarse_sampling()): the seeds of
+/// reliable vertices keep their normals, the others minimise ||L N||^2 over the
+/// seeds, and every unreliable vertex takes the fit of the seeds' normals around
+/// it (see interpolated_normals()). The filled normals vary on the scale of the
+/// unreliable patches' own width, which the sampling resolves as it resolves
+/// eq. (1)'s cut-off; `filled` keeps `normals` at the reliable vertices. Fails
+/// where a free part of the seeds has no pinned seed.
+template <typename Solver>
+Solve_status coarse_filled_normals(const Mesh_arrays& m, const Coarse_sampling& c, const std::vector<char>& reliable,
+                                   const std::vector<Vec3>& normals, Solver& solver, std::vector<Vec3>& filled)
+{
+  const Mesh_arrays& coarse = c.mesh;
+  const std::size_t nc = coarse.number_of_vertices();
+  std::vector<char> pinned(nc);
+  Eigen::MatrixXd N(Eigen::Index(nc), 3);
+  for(std::size_t s = 0; s < nc; ++s)
+  {
+    pinned[s] = reliable[c.seed[s]] || coarse.valence(s) == 0;
+    N.row(Eigen::Index(s)) = normals[c.seed[s]].transpose();
+  }
+  Solve_status status;
+  if(!every_free_component_is_anchored(coarse, pinned))
+  {
+    status.success = false;
+    status.reason = "the coarse sampling leaves unreliable seeds without a reliable one";
+    return status;
+  }
+  status = solve_with_own_solver(solver, [&](auto& coarse_solver) {
+    return solve_pinned(bilaplacian(coarse), Eigen::MatrixXd::Zero(Eigen::Index(nc), 3), pinned, N, coarse_solver);
+  });
+  if(!status.success)
+    return status;
+  std::vector<Vec3> coarse_normals(nc);
+  for(std::size_t s = 0; s < nc; ++s)
+  {
+    const Vec3 v = N.row(Eigen::Index(s)).transpose();
+    coarse_normals[s] = v.norm() > 1e-12 ? Vec3(v.normalized()) : Vec3(Vec3::Zero());
+  }
+  const std::vector<Vec3> interpolated = interpolated_normals(m, c, coarse_normals, normals);
+  filled = normals;
+  for(std::size_t i = 0; i < filled.size(); ++i)
+    if(!reliable[i])
+      filled[i] = interpolated[i];
+  return status;
+}
+
 template <typename Solver>
 Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, double reliable_cosine,
                                             int erosion_rings, const std::vector<char>* forced_unreliable,
                                             Solver& solver, const std::vector<Vec3>* precomputed_smoothed = nullptr,
-                                            const Sparse* bilaplacian = nullptr)
+                                            const Sparse* bilaplacian = nullptr,
+                                            const Coarse_sampling* sampling = nullptr)
 {
   Normal_smoothing_output out;
   const std::size_t n = m.number_of_vertices();
@@ -340,6 +403,15 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
     out.status.reason = "no reliable normals anchor part of the surface (the whole region looks like relief)";
     return out;
   }
+  // Where eq. (1) is solved on the coarse sampling, so is eq. (3) (at a million
+  // vertices the fine system has some 100,000 unknowns, a factorization of 1 s)
+  Coarse_sampling own_sampling;
+  const Coarse_sampling* c = coarse_sampling_for(m, scale, sampling, own_sampling);
+  if(c != nullptr && coarse_filled_normals(m, *c, reliable, normals, solver, out.normals).success)
+  {
+    out.reliable.swap(reliable);
+    return out;
+  }
   Sparse own;
   const Sparse& A = given_or_built_bilaplacian(m, bilaplacian, own, &reliable);
   out.status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), reliable, N, solver);
@@ -364,7 +436,7 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
 /// positions on entry and the result on success.
 template <typename Guide, typename Solver>
 Solve_status integrate_edge_vectors(const Mesh_arrays& m, const Guide& guide, const std::vector<char>& pinned,
-                                    std::vector<Vec3>& X, Solver& solver)
+                                    std::vector<Vec3>& X, Solver& solver, bool factored = false)
 {
   const std::size_t n = m.number_of_vertices();
   // faces per edge, at the edge's two places in the rings: the matrix is the
@@ -416,7 +488,7 @@ Solve_status integrate_edge_vectors(const Mesh_arrays& m, const Guide& guide, co
   }
   A.finalize();
   Eigen::MatrixXd Y = to_matrix(X);
-  Solve_status status = solve_pinned(A, B, pinned, Y, solver);
+  Solve_status status = solve_pinned(A, B, pinned, Y, solver, nullptr, factored);
   if(status.success)
     X = to_points(Y);
   return status;
@@ -457,8 +529,8 @@ Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>
     base, solver);
 }
 
-/// Section 3.2 on the coarse sampling with balls of `radius` rings (see
-/// coarse_sampling()), the base brought back to every free vertex by a linear
+/// Section 3.2 on the coarse sampling `c` (see coarse_sampling()), the base
+/// brought back to every free vertex by a linear
 /// fit in the tangent plane of its smoothed normal (see fit_in_tangent_planes());
 /// the `fixed` vertices keep their input positions. The base is integrated from
 /// the smoothed normals and varies on their scale, which the sampling resolves;
@@ -466,10 +538,9 @@ Solve_status reconstruct_base_core(const Mesh_arrays& m, const std::vector<Vec3>
 /// part without anchors (a patch of anchors narrower than a ball).
 template <typename Solver>
 Solve_status coarse_reconstructed_base(const Mesh_arrays& m, const std::vector<Vec3>& smoothed,
-                                       const std::vector<char>& fixed, int radius, std::vector<Vec3>& base,
-                                       Solver& solver)
+                                       const std::vector<char>& fixed, const Coarse_sampling& c,
+                                       std::vector<Vec3>& base, Solver& solver)
 {
-  const Coarse_sampling c = coarse_sampling(m, radius);
   const Mesh_arrays& coarse = c.mesh;
   const std::size_t nc = coarse.number_of_vertices();
   // a seed on no coarse face has no edge vector to follow: it is pinned and
@@ -500,16 +571,18 @@ Solve_status coarse_reconstructed_base(const Mesh_arrays& m, const std::vector<V
 }
 
 /// Section 3.2, on a coarse sampling when the mesh is finer than the smoothed
-/// normals need (see coarse_smoothing_radius(): the radius of eq. (1)'s), else on
-/// the mesh itself, as when the coarse seeds cannot anchor the base.
+/// normals need (see coarse_sampling_for(); `sampling`, when given, is that
+/// sampling of `m`), else on the mesh itself, as when the coarse seeds cannot
+/// anchor the base.
 template <typename Solver>
 Solve_status reconstructed_base(const Mesh_arrays& m, const std::vector<Vec3>& smoothed,
                                 const std::vector<char>& fixed, double smoothing_scale, std::vector<Vec3>& base,
-                                Solver& solver)
+                                Solver& solver, const Coarse_sampling* sampling = nullptr)
 {
-  const int radius = coarse_smoothing_radius(m, smoothing_scale);
-  if(radius > 0 && solve_with_own_solver(solver, [&](auto& coarse_solver) {
-       return coarse_reconstructed_base(m, smoothed, fixed, radius, base, coarse_solver);
+  Coarse_sampling own;
+  const Coarse_sampling* c = coarse_sampling_for(m, smoothing_scale, sampling, own);
+  if(c != nullptr && solve_with_own_solver(solver, [&](auto& coarse_solver) {
+       return coarse_reconstructed_base(m, smoothed, fixed, *c, base, coarse_solver);
      }).success)
     return Solve_status();
   return reconstruct_base_core(m, smoothed, fixed, base, solver);
@@ -703,9 +776,12 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   if(!status.success)
     return status;
   Sparse own;
-  const Sparse& A = given_or_built_bilaplacian(m, bilaplacian, own, &pinned);
+  const auto region_bilaplacian = [&]() -> const Sparse& {
+    return given_or_built_bilaplacian(m, bilaplacian, own, &pinned);
+  };
   if(fill_positions)
   {
+    const Sparse& A = region_bilaplacian();
     Eigen::MatrixXd X = to_matrix(base);
     if(filled_normals != nullptr)
     {
@@ -727,51 +803,58 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   else
   {
     N = to_matrix(vertex_normals(m, base));
-    status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, N, solver);
+    status = solve_pinned(region_bilaplacian(), Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, N, solver);
     if(!status.success)
       return status;
   }
-  const std::vector<Vec3> input = base;
-  std::vector<Vec3> face_normals = mean_face_normals(m, N);
-  // the first fill integrates the edges as they are
-  std::vector<Vec3> offset(n, Vec3::Zero());
-  status = integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, base, solver);
-  if(!status.success)
-    return status;
+  // The two integrations below solve one Laplacian (the region's faces, the
+  // same pins): with a solver of their own, its factor outlasts the cotangent
+  // solve between them (a factorization of 0.7 s fewer at a million vertices).
+  return solve_with_own_solver(solver, [&](Solver& integrator) -> Solve_status {
+    const bool keeps_factor = &integrator != &solver;
+    const std::vector<Vec3> input = base;
+    std::vector<Vec3> face_normals = mean_face_normals(m, N);
+    // the first fill integrates the edges as they are
+    std::vector<Vec3> offset(n, Vec3::Zero());
+    status = integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, base, integrator);
+    if(!status.success)
+      return status;
 
-  // The second fill: the offset of the relief's edges taken out, the normals
-  // filled again by the cotangent bilaplacian of the footprint's triangles.
-  // Pinned on less than a tenth of the surface (a region grown over nearly all
-  // of a noisy closed surface, chasing the noise), the fill extrapolates from a
-  // patch: the first fill stays, which the uniform operator keeps smoother
-  // (the second inflated such a sphere by 0.06 where the first found nothing;
-  // the clean closed spheres of the evaluation are pinned on 25% and more).
-  const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
-  if(10 * number_free > 9 * m.number_of_used_vertices())
+    // The second fill: the offset of the relief's edges taken out, the normals
+    // filled again by the cotangent bilaplacian of the footprint's triangles.
+    // Pinned on less than a tenth of the surface (a region grown over nearly all
+    // of a noisy closed surface, chasing the noise), the fill extrapolates from a
+    // patch: the first fill stays, which the uniform operator keeps smoother
+    // (the second inflated such a sphere by 0.06 where the first found nothing;
+    // the clean closed spheres of the evaluation are pinned on 25% and more).
+    const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
+    if(10 * number_free > 9 * m.number_of_used_vertices())
+      return status;
+    for(std::size_t i = 0; i < n; ++i)
+      if(!pinned[i])
+      {
+        Vec3 normal = N.row(Eigen::Index(i)).transpose();
+        const double len = normal.norm();
+        if(len > 0.)
+          normal /= len;
+        offset[i] = (input[i] - base[i]).dot(normal) * normal;
+      }
+    const auto footprint = footprint_edges(m, offset, face_normals);
+    const Sparse cotangent = cotangent_bilaplacian(m, pinned, [&](std::size_t f, std::size_t k) {
+      const auto& tri = m.faces[f];
+      return footprint(f, k, Vec3(input[tri[(k + 1) % 3]] - input[tri[k]]));
+    });
+    Eigen::MatrixXd second = to_matrix(max_weighted_vertex_normals(m, input));
+    // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
+    if(!solve_pinned(cotangent, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, second, solver).success)
+      return status;
+    face_normals = mean_face_normals(m, second);
+    std::vector<Vec3> refilled = input;
+    if(integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, refilled, integrator, keeps_factor)
+         .success)
+      base.swap(refilled);
     return status;
-  for(std::size_t i = 0; i < n; ++i)
-    if(!pinned[i])
-    {
-      Vec3 normal = N.row(Eigen::Index(i)).transpose();
-      const double len = normal.norm();
-      if(len > 0.)
-        normal /= len;
-      offset[i] = (input[i] - base[i]).dot(normal) * normal;
-    }
-  const auto footprint = footprint_edges(m, offset, face_normals);
-  const Sparse cotangent = cotangent_bilaplacian(m, pinned, [&](std::size_t f, std::size_t k) {
-    const auto& tri = m.faces[f];
-    return footprint(f, k, Vec3(input[tri[(k + 1) % 3]] - input[tri[k]]));
   });
-  Eigen::MatrixXd second = to_matrix(max_weighted_vertex_normals(m, input));
-  // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
-  if(!solve_pinned(cotangent, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, second, solver).success)
-    return status;
-  face_normals = mean_face_normals(m, second);
-  std::vector<Vec3> refilled = input;
-  if(integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, refilled, solver).success)
-    base.swap(refilled);
-  return status;
 }
 
 /// The fits work in coordinates centred on the points and scaled by this, so
@@ -1111,13 +1194,10 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
       return h;
     near = dilate(m, *changed, 2);
   }
-  const std::vector<Vec3> nb = vertex_normals(m, base);
   std::vector<Triangle> triangles;
   std::vector<std::size_t> face_of;
   triangles.reserve(m.faces.size());
   auto P = [](const Vec3& v) { return K::Point_3(v.x(), v.y(), v.z()); };
-  // the triangles on each vertex, triangles_at[triangles_at_begin[i] ..]
-  std::vector<std::size_t> triangles_at_begin(n + 1, 0);
   for(std::size_t f = 0; f < m.faces.size(); ++f)
   {
     const auto& t = m.faces[f];
@@ -1125,21 +1205,28 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
       continue;
     triangles.emplace_back(P(base[t[0]]), P(base[t[1]]), P(base[t[2]]));
     face_of.push_back(f);
-    for(std::size_t corner : t)
-      ++triangles_at_begin[corner + 1];
-  }
-  for(std::size_t i = 0; i < n; ++i)
-    triangles_at_begin[i + 1] += triangles_at_begin[i];
-  std::vector<std::size_t> triangles_at(triangles_at_begin[n]);
-  {
-    std::vector<std::size_t> next(triangles_at_begin.begin(), triangles_at_begin.end() - 1);
-    for(std::size_t k = 0; k < triangles.size(); ++k)
-      for(std::size_t corner : m.faces[face_of[k]])
-        triangles_at[next[corner]++] = k;
   }
   Tree tree(triangles.begin(), triangles.end());
-  // built here, not on the first query: the queries below run in parallel
-  tree.build();
+  std::vector<Vec3> nb;
+  // the triangles on each vertex, triangles_at[triangles_at_begin[i] ..]
+  std::vector<std::size_t> triangles_at_begin(n + 1, 0), triangles_at;
+  // The tree is built here, not on the first query, since the queries below run
+  // in parallel; its construction is sequential (0.9 s over two million
+  // triangles), so the normals and the lists are made beside it.
+  run_side_by_side([&] { tree.build(); },
+                   [&] {
+                     nb = vertex_normals(m, base);
+                     for(std::size_t f : face_of)
+                       for(std::size_t corner : m.faces[f])
+                         ++triangles_at_begin[corner + 1];
+                     for(std::size_t i = 0; i < n; ++i)
+                       triangles_at_begin[i + 1] += triangles_at_begin[i];
+                     triangles_at.resize(triangles_at_begin[n]);
+                     std::vector<std::size_t> next(triangles_at_begin.begin(), triangles_at_begin.end() - 1);
+                     for(std::size_t k = 0; k < face_of.size(); ++k)
+                       for(std::size_t corner : m.faces[face_of[k]])
+                         triangles_at[next[corner]++] = k;
+                   });
   const auto project = K().construct_projected_point_3_object();
   for_each_index(n, [&](std::size_t i) {
     if(m.valence(i) == 0 || (changed != nullptr && !(*changed)[i]))

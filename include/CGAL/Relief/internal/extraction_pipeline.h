@@ -491,9 +491,12 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   const Mesh_arrays& m = out.detail_scale > 0. ? without_detail : input;
   out.times.remove_detail = clock.lap();
 
+  // eq. (3) and the first base share eq. (1)'s coarse sampling of the surface, if any
+  Coarse_sampling own_sampling;
+  const Coarse_sampling* sampling = coarse_sampling_for(m, smoothing_scale, nullptr, own_sampling);
   Normal_smoothing_output ns = smooth_normals_core(m, smoothing_scale, opt.reliable_normal_cosine,
                                                    opt.reliable_erosion_rings, nullptr, solver, &smoothed_normals,
-                                                   bilaplacian.if_built());
+                                                   bilaplacian.if_built(), sampling);
   out.times.smooth_normals += clock.lap();
   release_factor(solver); // each stage's factor goes back before the next stage's data
   if(!ns.status.success)
@@ -508,7 +511,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   std::vector<char> anchored_off_background;
   const std::vector<char> anchors =
     base_anchors(m, ns.reliable, &out.anchored_on_reliable, out.detail_scale == 0., &anchored_off_background);
-  out.status = reconstructed_base(m, ns.normals, anchors, smoothing_scale, out.base, solver);
+  out.status = reconstructed_base(m, ns.normals, anchors, smoothing_scale, out.base, solver, sampling);
   release_factor(solver);
   // The refill keeps the boundary anchors only: on a closed part the region
   // grows into the background patch wherever the relief's foot reaches it.

@@ -477,30 +477,14 @@ Sparse cotangent_bilaplacian(const Mesh_arrays& m, const std::vector<char>& pinn
     [&](std::size_t k, std::size_t r) { return row_scale[k] * stiffness[r]; }, &columns);
 }
 
-/// Solves (A + diag(d)) X = B for the free rows of the n x 3 unknown X, the
-/// pinned rows of X being given; `diagonal` (d, n values, none when null) is
-/// added to the free block as it is built, so that a large A is not copied to
-/// add it. A + diag(d) must be symmetric positive definite on the free unknowns.
+/// Factors the free block of A + diag(d) (the unknowns numbered by `slot`,
+/// -1 for a pinned one) and moves the pinned columns to the right-hand side.
 template <typename Solver>
-Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::vector<char>& pinned,
-                          Eigen::MatrixXd& X, Solver& solver, const std::vector<double>* diagonal = nullptr)
+bool factor_free_block(const Sparse& A, const std::vector<Eigen::Index>& slot, Eigen::Index nf,
+                       Eigen::MatrixXd& rhs, const Eigen::MatrixXd& X, Solver& solver,
+                       const std::vector<double>* diagonal)
 {
-  Solve_status status;
-  const Eigen::Index n = A.rows();
-  std::vector<Eigen::Index> slot(std::size_t(n), -1);
-  Eigen::Index nf = 0;
-  for(Eigen::Index i = 0; i < n; ++i)
-    if(!pinned[std::size_t(i)])
-      slot[std::size_t(i)] = nf++;
-  if(nf == 0)
-    return status;
-
   using Matrix = typename Solver::Matrix;
-  using Vector = typename Solver::Vector;
-  Eigen::MatrixXd rhs(nf, B.cols());
-  for(Eigen::Index i = 0; i < n; ++i)
-    if(slot[std::size_t(i)] >= 0)
-      rhs.row(slot[std::size_t(i)]) = B.row(i);
   // The free block, column by column: the free indices keep the order of the
   // vertices, so its entries come sorted and are appended in place (counted
   // first: a small region of a large mesh must not reserve the whole matrix).
@@ -553,7 +537,44 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
   Sparse().swap(free_block); // M holds its copy: one matrix less at the factorization's peak
 
   typename Solver::NT D;
-  if(!solver.factor(M, D))
+  return solver.factor(M, D);
+}
+
+/// Solves (A + diag(d)) X = B for the free rows of the n x 3 unknown X, the
+/// pinned rows of X being given; `diagonal` (d, n values, none when null) is
+/// added to the free block as it is built, so that a large A is not copied to
+/// add it. A + diag(d) must be symmetric positive definite on the free unknowns.
+/// With `factored`, `solver` already holds the factor of this free block (the
+/// same A, pinned set and d): only the right-hand side is formed.
+template <typename Solver>
+Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::vector<char>& pinned,
+                          Eigen::MatrixXd& X, Solver& solver, const std::vector<double>* diagonal = nullptr,
+                          bool factored = false)
+{
+  Solve_status status;
+  const Eigen::Index n = A.rows();
+  std::vector<Eigen::Index> slot(std::size_t(n), -1);
+  Eigen::Index nf = 0;
+  for(Eigen::Index i = 0; i < n; ++i)
+    if(!pinned[std::size_t(i)])
+      slot[std::size_t(i)] = nf++;
+  if(nf == 0)
+    return status;
+
+  using Vector = typename Solver::Vector;
+  Eigen::MatrixXd rhs(nf, B.cols());
+  for(Eigen::Index i = 0; i < n; ++i)
+    if(slot[std::size_t(i)] >= 0)
+      rhs.row(slot[std::size_t(i)]) = B.row(i);
+  if(factored)
+  {
+    for(Eigen::Index c = 0; c < A.outerSize(); ++c)
+      if(slot[std::size_t(c)] < 0)
+        for(Sparse::InnerIterator it(A, c); it; ++it)
+          if(slot[std::size_t(it.row())] >= 0)
+            rhs.row(slot[std::size_t(it.row())]) -= it.value() * X.row(c);
+  }
+  else if(!factor_free_block(A, slot, nf, rhs, X, solver, diagonal))
   {
     status.success = false;
     status.reason = "the sparse factorization failed (the system is singular or not positive definite)";
