@@ -41,6 +41,20 @@ RS::Ground_truth make_case(RS::Base b, RS::Shape s, bool lowered = false, bool i
   return RS::generate(c);
 }
 
+/// Runs `check(base, truth, context, smoothing scale)` on the cases of the
+/// coarse sampling's tests: three bases, a disc and strokes, 10,000 vertices.
+template <typename Check>
+void on_coarse_sampling_cases(const Check& check)
+{
+  for(RS::Base b : {RS::Base::plane, RS::Base::sphere, RS::Base::saddle})
+    for(RS::Shape shape : {RS::Shape::disc, RS::Shape::strokes})
+    {
+      const RS::Ground_truth g = make_case(b, shape, false, true, 100);
+      const CGAL::Relief::internal::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+      check(b, g, c, CGAL::Relief::internal::effective_smoothing_scale(c.arrays, 0.));
+    }
+}
+
 std::vector<bool> grown_truth_region(const RS::Ground_truth& g, int rings)
 {
   std::vector<bool> in(g.mesh.number_of_vertices());
@@ -209,13 +223,9 @@ TEST(SmoothNormals, CoarseSamplingCarriesTheLowPass)
 TEST(SmoothNormals, CoarseSamplingFillsTheUnreliableNormals)
 {
   namespace I = CGAL::Relief::internal;
-  for(RS::Base b : {RS::Base::plane, RS::Base::sphere, RS::Base::saddle})
-    for(RS::Shape shape : {RS::Shape::disc, RS::Shape::strokes})
-    {
-      RS::Ground_truth g = make_case(b, shape, false, true, 100);
-      I::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+  on_coarse_sampling_cases(
+    [](RS::Base b, const RS::Ground_truth& g, const I::Mesh_context<RS::Mesh>& c, double scale) {
       const I::Mesh_arrays& m = c.arrays;
-      const double scale = I::effective_smoothing_scale(m, 0.);
       I::Default_solver solver;
       // at the suites' sampling eq. (3) is solved on the mesh itself
       const I::Normal_smoothing_output fine = I::smooth_normals_core(m, scale, 0.99, 2, nullptr, solver);
@@ -255,7 +265,7 @@ TEST(SmoothNormals, CoarseSamplingFillsTheUnreliableNormals)
         EXPECT_LT(mean, 0.6) << RS::name(b) << ", radius " << radius;
         EXPECT_LT(coarse_off, fine_off + 0.25) << RS::name(b) << ", radius " << radius;
       }
-    }
+    });
 }
 
 TEST(SmoothNormals, ReliableSetExcludesTheRelief)
@@ -297,13 +307,9 @@ TEST(ReconstructBaseSurface, PlaneBaseComesOutFlatUnderAPlateau)
 TEST(ReconstructBaseSurface, CoarseSamplingFindsTheSameHeights)
 {
   namespace I = CGAL::Relief::internal;
-  for(RS::Base b : {RS::Base::plane, RS::Base::sphere, RS::Base::saddle})
-    for(RS::Shape shape : {RS::Shape::disc, RS::Shape::strokes})
-    {
-      RS::Ground_truth g = make_case(b, shape, false, true, 100);
-      I::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+  on_coarse_sampling_cases(
+    [](RS::Base b, const RS::Ground_truth& g, const I::Mesh_context<RS::Mesh>& c, double scale) {
       const I::Mesh_arrays& m = c.arrays;
-      const double scale = I::effective_smoothing_scale(m, 0.);
       I::Default_solver solver;
       std::vector<I::Vec3> smoothed;
       ASSERT_TRUE(I::smoothed_surface_normals(m, scale, solver, smoothed).success);
@@ -335,7 +341,7 @@ TEST(ReconstructBaseSurface, CoarseSamplingFindsTheSameHeights)
           << RS::name(b) << ", radius " << radius;
         EXPECT_LT(off, 0.15 * g.relief_height) << RS::name(b) << ", radius " << radius;
       }
-    }
+    });
 }
 
 TEST(ReconstructBaseSurface, ReportsAMissingAnchor)
