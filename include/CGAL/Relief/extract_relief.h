@@ -108,8 +108,8 @@ struct Extraction_result : Segmentation_result
 /// around each part of the region, so that a curved base does not sink under it.
 /// On a mesh more than three times finer than 200 mean edge lengths along its
 /// bounding-box diagonal, the first base, which only has to set the relief apart, is
-/// reconstructed on the coarse sampling that `smooth_normals()` uses there (0.8 s
-/// instead of 8.8 s at a million vertices); the refill works on the mesh itself.
+/// reconstructed on the coarse sampling that `smooth_normals()` uses there (0.35 s
+/// instead of 11.6 s at a million vertices); the refill works on the mesh itself.
 ///
 /// On a surface without boundary anchored on its background patch, where no relief stands out at the
 /// default `smoothing_scale`, the extraction is run again at lower scales (half an octave
