@@ -268,45 +268,56 @@ inline const Coarse_sampling* coarse_sampling_for(const Mesh_arrays& m, double s
   return &own;
 }
 
-/// Eq. (1) (see smoothed_surface_normals_on_mesh()) on the coarse sampling
-/// with balls of `radius` rings (see coarse_sampling()), the smoothed normals
-/// brought back to every vertex (see interpolated_normals()).
+/// Eq. (1) (see smoothed_surface_normals_on_mesh()) on the coarse sampling `c`
+/// (see coarse_sampling()), the smoothed normals brought back to every vertex
+/// (see interpolated_normals()).
+template <typename Solver>
+Solve_status coarse_smoothed_surface_normals(const Mesh_arrays& m, double scale, const Coarse_sampling& c,
+                                             Solver& solver, std::vector<Vec3>& smoothed_normals)
+{
+  std::vector<Vec3> coarse_normals;
+  const Solve_status status = solve_with_own_solver(solver, [&](auto& coarse_solver) {
+    return smoothed_surface_normals_on_mesh(c.mesh, scale, coarse_solver, coarse_normals, nullptr);
+  });
+  if(status.success)
+    smoothed_normals = interpolated_normals(m, c, coarse_normals, vertex_normals(m, m.points));
+  return status;
+}
+
+/// As above, on the sampling with balls of `radius` rings.
 template <typename Solver>
 Solve_status coarse_smoothed_surface_normals(const Mesh_arrays& m, double scale, int radius, Solver& solver,
                                              std::vector<Vec3>& smoothed_normals)
 {
-  const Coarse_sampling coarse = coarse_sampling(m, radius);
-  std::vector<Vec3> coarse_normals;
-  const Solve_status status = solve_with_own_solver(solver, [&](auto& coarse_solver) {
-    return smoothed_surface_normals_on_mesh(coarse.mesh, scale, coarse_solver, coarse_normals, nullptr);
-  });
-  if(status.success)
-    smoothed_normals = interpolated_normals(m, coarse, coarse_normals, vertex_normals(m, m.points));
-  return status;
+  return coarse_smoothed_surface_normals(m, scale, coarse_sampling(m, radius), solver, smoothed_normals);
 }
 
 /// Eq. (1), on a coarse sampling when the mesh is finer than the filter needs
-/// (see coarse_smoothing_radius()): the bilaplacian of a million vertices has a
-/// factor of 1.6 GB, that of its sampling about 6 rings apart one of some tens
-/// of MB, and the smoothed normals vary on the cut-off's scale, which the
-/// sampling resolves. `bilaplacian`, when given, is the fine mesh's.
+/// (see coarse_sampling_for(); `sampling`, when given, is that sampling of `m`):
+/// the bilaplacian of a million vertices has a factor of 1.6 GB, that of its
+/// sampling about 6 rings apart one of some tens of MB, and the smoothed normals
+/// vary on the cut-off's scale, which the sampling resolves. `bilaplacian`, when
+/// given, is the fine mesh's.
 template <typename Solver>
 Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver& solver,
-                                      std::vector<Vec3>& smoothed_normals, const Sparse* bilaplacian = nullptr)
+                                      std::vector<Vec3>& smoothed_normals, const Sparse* bilaplacian = nullptr,
+                                      const Coarse_sampling* sampling = nullptr)
 {
-  const int radius = coarse_smoothing_radius(m, scale);
-  if(radius == 0)
+  Coarse_sampling own;
+  const Coarse_sampling* c = coarse_sampling_for(m, scale, sampling, own);
+  if(c == nullptr)
     return smoothed_surface_normals_on_mesh(m, scale, solver, smoothed_normals, bilaplacian);
-  return coarse_smoothed_surface_normals(m, scale, radius, solver, smoothed_normals);
+  return coarse_smoothed_surface_normals(m, scale, *c, solver, smoothed_normals);
 }
 
 /// As above, the fine mesh's L^T L asked for only when it is solved on.
 template <typename Solver>
 Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver& solver,
-                                      std::vector<Vec3>& smoothed_normals, const Bilaplacian_on_demand& bilaplacian)
+                                      std::vector<Vec3>& smoothed_normals, const Bilaplacian_on_demand& bilaplacian,
+                                      const Coarse_sampling* sampling = nullptr)
 {
-  const Sparse* fine = coarse_smoothing_radius(m, scale) == 0 ? &bilaplacian() : nullptr;
-  return smoothed_surface_normals(m, scale, solver, smoothed_normals, fine);
+  const bool coarse = sampling != nullptr || coarse_smoothing_radius(m, scale) > 0;
+  return smoothed_surface_normals(m, scale, solver, smoothed_normals, coarse ? nullptr : &bilaplacian(), sampling);
 }
 
 /// The vertices whose normal is within `reliable_cosine` of the smoothed one.

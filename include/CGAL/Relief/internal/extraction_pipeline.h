@@ -444,11 +444,16 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
 
   Stopwatch clock;
   std::vector<Vec3> smoothed_normals;
+  // eq. (1)'s coarse sampling of the input, if any, built when first needed
+  Coarse_sampling input_sampling;
+  const Coarse_sampling* input_sampling_used = nullptr;
   // a given detail scale uses the normals of its low-passed surface only
   if(opt.detail_scale <= 0.)
   {
     say("smoothing normals");
-    out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, bilaplacian);
+    input_sampling_used = coarse_sampling_for(input, smoothing_scale, nullptr, input_sampling);
+    out.status =
+      smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, bilaplacian, input_sampling_used);
     if(!out.status.success)
       return out;
   }
@@ -491,9 +496,12 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   const Mesh_arrays& m = out.detail_scale > 0. ? without_detail : input;
   out.times.remove_detail = clock.lap();
 
-  // eq. (3) and the first base share eq. (1)'s coarse sampling of the surface, if any
+  // eq. (3) and the first base share eq. (1)'s coarse sampling of the surface, if
+  // any: that of the input when no detail was removed (0.35 s at 1M vertices)
   Coarse_sampling own_sampling;
-  const Coarse_sampling* sampling = coarse_sampling_for(m, smoothing_scale, nullptr, own_sampling);
+  const Coarse_sampling* sampling = &m == &input && input_sampling_used != nullptr
+                                      ? input_sampling_used
+                                      : coarse_sampling_for(m, smoothing_scale, nullptr, own_sampling);
   Normal_smoothing_output ns = smooth_normals_core(m, smoothing_scale, opt.reliable_normal_cosine,
                                                    opt.reliable_erosion_rings, nullptr, solver, &smoothed_normals,
                                                    bilaplacian.if_built(), sampling);
