@@ -499,9 +499,8 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // eq. (3) and the first base share eq. (1)'s coarse sampling of the surface, if
   // any: that of the input when no detail was removed (0.35 s at 1M vertices)
   Coarse_sampling own_sampling;
-  const Coarse_sampling* sampling = &m == &input && input_sampling_used != nullptr
-                                      ? input_sampling_used
-                                      : coarse_sampling_for(m, smoothing_scale, nullptr, own_sampling);
+  const Coarse_sampling* sampling =
+    coarse_sampling_for(m, smoothing_scale, &m == &input ? input_sampling_used : nullptr, own_sampling);
   Normal_smoothing_output ns = smooth_normals_core(m, smoothing_scale, opt.reliable_normal_cosine,
                                                    opt.reliable_erosion_rings, nullptr, solver, &smoothed_normals,
                                                    bilaplacian.if_built(), sampling);

@@ -478,10 +478,9 @@ Sparse cotangent_bilaplacian(const Mesh_arrays& m, const std::vector<char>& pinn
 }
 
 /// Factors the free block of A + diag(d) (the unknowns numbered by `slot`,
-/// -1 for a pinned one) and moves the pinned columns to the right-hand side.
+/// -1 for a pinned one).
 template <typename Solver>
-bool factor_free_block(const Sparse& A, const std::vector<Eigen::Index>& slot, Eigen::Index nf,
-                       Eigen::MatrixXd& rhs, const Eigen::MatrixXd& X, Solver& solver,
+bool factor_free_block(const Sparse& A, const std::vector<Eigen::Index>& slot, Eigen::Index nf, Solver& solver,
                        const std::vector<double>* diagonal)
 {
   using Matrix = typename Solver::Matrix;
@@ -501,20 +500,16 @@ bool factor_free_block(const Sparse& A, const std::vector<Eigen::Index>& slot, E
   for(Eigen::Index c = 0; c < A.outerSize(); ++c)
   {
     const Eigen::Index sc = slot[std::size_t(c)];
-    const double d = (sc >= 0 && diagonal != nullptr) ? (*diagonal)[std::size_t(c)] : 0.;
+    if(sc < 0)
+      continue;
+    const double d = diagonal != nullptr ? (*diagonal)[std::size_t(c)] : 0.;
     bool diagonal_placed = d == 0.;
-    if(sc >= 0)
-      free_block.startVec(sc);
+    free_block.startVec(sc);
     for(Sparse::InnerIterator it(A, c); it; ++it)
     {
       const Eigen::Index sr = slot[std::size_t(it.row())];
       if(sr < 0)
         continue;
-      if(sc < 0)
-      {
-        rhs.row(sr) -= it.value() * X.row(c);
-        continue;
-      }
       if(lower_only && sr < sc)
         continue;
       if(!diagonal_placed && sr >= sc)
@@ -566,15 +561,13 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
   for(Eigen::Index i = 0; i < n; ++i)
     if(slot[std::size_t(i)] >= 0)
       rhs.row(slot[std::size_t(i)]) = B.row(i);
-  if(factored)
-  {
-    for(Eigen::Index c = 0; c < A.outerSize(); ++c)
-      if(slot[std::size_t(c)] < 0)
-        for(Sparse::InnerIterator it(A, c); it; ++it)
-          if(slot[std::size_t(it.row())] >= 0)
-            rhs.row(slot[std::size_t(it.row())]) -= it.value() * X.row(c);
-  }
-  else if(!factor_free_block(A, slot, nf, rhs, X, solver, diagonal))
+  // the pinned columns go to the right-hand side
+  for(Eigen::Index c = 0; c < A.outerSize(); ++c)
+    if(slot[std::size_t(c)] < 0)
+      for(Sparse::InnerIterator it(A, c); it; ++it)
+        if(slot[std::size_t(it.row())] >= 0)
+          rhs.row(slot[std::size_t(it.row())]) -= it.value() * X.row(c);
+  if(!factored && !factor_free_block(A, slot, nf, solver, diagonal))
   {
     status.success = false;
     status.reason = "the sparse factorization failed (the system is singular or not positive definite)";
