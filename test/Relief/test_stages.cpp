@@ -660,6 +660,12 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
     ASSERT_TRUE(solver.linear_solver(rhs, x));
     const Eigen::VectorXd ref = Eigen::SimplicialLDLT<RI::Sparse>(M).solve(b);
     EXPECT_LT((Eigen::VectorXd(x) - ref).norm(), 1e-9 * ref.norm());
+    // every column at once (CHOLMOD's blocked solve) is each column's solve
+    Eigen::MatrixXd columns(M.rows(), 3), solved;
+    columns << b, b.reverse(), Eigen::VectorXd::Ones(M.rows());
+    ASSERT_TRUE(RI::solve_columns(solver, columns, solved));
+    const Eigen::MatrixXd expected = Eigen::SimplicialLDLT<RI::Sparse>(M).solve(columns);
+    EXPECT_LT((solved - expected).norm(), 1e-9 * expected.norm());
   };
   Solver large(0); // every system is large enough for CHOLMOD
   check(large, A, true);
@@ -668,6 +674,8 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
   {
     Solver::Vector x(std::size_t(A.rows())), rhs(std::size_t(A.rows()));
     EXPECT_FALSE(large.linear_solver(rhs, x));
+    Eigen::MatrixXd solved;
+    EXPECT_FALSE(RI::solve_columns(large, Eigen::MatrixXd::Ones(A.rows(), 2), solved));
   }
   check(large, A2, true); // same pattern: the analysis is reused with the new values
   EXPECT_EQ(large.number_of_analyses(), 1u);
@@ -734,7 +742,8 @@ TEST(Bilaplacian, BuiltOnDemandAndOnTheColumnsAPinnedSolveReads)
   Eigen::MatrixXd X = Eigen::MatrixXd::Random(Eigen::Index(n), 3), Y = X;
   RI::Default_solver solver;
   ASSERT_TRUE(RI::solve_pinned(whole, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, X, solver).success);
-  ASSERT_TRUE(RI::solve_pinned(part, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, Y, solver).success);
+  // (an empty load stands for zero)
+  ASSERT_TRUE(RI::solve_pinned(part, Eigen::MatrixXd(), pinned, Y, solver).success);
   EXPECT_EQ((X - Y).norm(), 0.);
 }
 

@@ -358,7 +358,7 @@ Solve_status coarse_filled_normals(const Mesh_arrays& m, const Coarse_sampling& 
     return status;
   }
   status = solve_with_own_solver(solver, [&](auto& coarse_solver) {
-    return solve_pinned(bilaplacian(coarse), Eigen::MatrixXd::Zero(Eigen::Index(nc), 3), pinned, N, coarse_solver);
+    return solve_pinned(bilaplacian(coarse), Eigen::MatrixXd(), pinned, N, coarse_solver);
   });
   if(!status.success)
     return status;
@@ -425,7 +425,7 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
   }
   Sparse own;
   const Sparse& A = given_or_built_bilaplacian(m, bilaplacian, own, &reliable);
-  out.status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), reliable, N, solver);
+  out.status = solve_pinned(A, Eigen::MatrixXd(), reliable, N, solver);
   if(!out.status.success)
     return out;
   out.normals.resize(n);
@@ -798,12 +798,12 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     {
       Eigen::MatrixXd Y(Eigen::Index(n), 6);
       Y << X, to_matrix(vertex_normals(m, base));
-      status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 6), pinned, Y, solver);
+      status = solve_pinned(A, Eigen::MatrixXd(), pinned, Y, solver);
       X = Y.leftCols(3);
       *filled_normals = Y.rightCols(3);
     }
     else
-      status = solve_pinned(A, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, X, solver);
+      status = solve_pinned(A, Eigen::MatrixXd(), pinned, X, solver);
     if(status.success)
       base = to_points(X);
     return status;
@@ -814,7 +814,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   else
   {
     N = to_matrix(vertex_normals(m, base));
-    status = solve_pinned(region_bilaplacian(), Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, N, solver);
+    status = solve_pinned(region_bilaplacian(), Eigen::MatrixXd(), pinned, N, solver);
     if(!status.success)
       return status;
   }
@@ -857,7 +857,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     });
     Eigen::MatrixXd second = to_matrix(max_weighted_vertex_normals(m, input));
     // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
-    if(!solve_pinned(cotangent, Eigen::MatrixXd::Zero(Eigen::Index(n), 3), pinned, second, solver).success)
+    if(!solve_pinned(cotangent, Eigen::MatrixXd(), pinned, second, solver).success)
       return status;
     face_normals = mean_face_normals(m, second);
     std::vector<Vec3> refilled = input;
@@ -1205,26 +1205,50 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
       return h;
     near = dilate(m, *changed, 2);
   }
-  std::vector<Triangle> triangles;
   std::vector<std::size_t> face_of;
-  triangles.reserve(m.faces.size());
-  auto P = [](const Vec3& v) { return K::Point_3(v.x(), v.y(), v.z()); };
+  face_of.reserve(m.faces.size());
   for(std::size_t f = 0; f < m.faces.size(); ++f)
   {
     const auto& t = m.faces[f];
-    if(changed != nullptr && !near[t[0]] && !near[t[1]] && !near[t[2]])
-      continue;
-    triangles.emplace_back(P(base[t[0]]), P(base[t[1]]), P(base[t[2]]));
-    face_of.push_back(f);
+    if(changed == nullptr || near[t[0]] || near[t[1]] || near[t[2]])
+      face_of.push_back(f);
   }
-  Tree tree(triangles.begin(), triangles.end());
+  // The trees are built here, not on the first query, since the queries below
+  // run in parallel; a tree's construction is sequential (0.9 s over two
+  // million triangles), so the triangles are split in two halves at the median
+  // of their centres along the widest axis, whose trees are built side by side.
+  // A query asks both: the second prunes nearly everything with the first's
+  // answer as its bound.
+  auto centre = [&](std::size_t f, int axis) {
+    const auto& t = m.faces[f];
+    return base[t[0]][axis] + base[t[1]][axis] + base[t[2]][axis];
+  };
+  Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity()), high = -low;
+  for(std::size_t f : face_of)
+    for(std::size_t corner : m.faces[f])
+    {
+      low = low.cwiseMin(base[corner]);
+      high = high.cwiseMax(base[corner]);
+    }
+  int axis = 0;
+  (high - low).maxCoeff(&axis);
+  const auto middle = face_of.begin() + std::ptrdiff_t(face_of.size() / 2);
+  std::nth_element(face_of.begin(), middle, face_of.end(),
+                   [&](std::size_t a, std::size_t b) { return centre(a, axis) < centre(b, axis); });
+  std::vector<Triangle> triangles;
+  triangles.reserve(face_of.size());
+  auto P = [](const Vec3& v) { return K::Point_3(v.x(), v.y(), v.z()); };
+  for(std::size_t f : face_of)
+  {
+    const auto& t = m.faces[f];
+    triangles.emplace_back(P(base[t[0]]), P(base[t[1]]), P(base[t[2]]));
+  }
+  const auto split = triangles.cbegin() + (middle - face_of.begin());
+  Tree first(triangles.cbegin(), split), second(split, triangles.cend());
   std::vector<Vec3> nb;
   // the triangles on each vertex, triangles_at[triangles_at_begin[i] ..]
   std::vector<std::size_t> triangles_at_begin(n + 1, 0), triangles_at;
-  // The tree is built here, not on the first query, since the queries below run
-  // in parallel; its construction is sequential (0.9 s over two million
-  // triangles), so the normals and the lists are made beside it.
-  run_side_by_side([&] { tree.build(); },
+  run_side_by_side([&] { run_side_by_side([&] { first.build(); }, [&] { second.build(); }); },
                    [&] {
                      nb = vertex_normals(m, base);
                      for(std::size_t f : face_of)
@@ -1260,7 +1284,8 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
         hint = std::make_pair(c, triangle);
       }
     }
-    const auto hit = tree.closest_point_and_primitive(query, hint);
+    auto hit = first.empty() ? hint : first.closest_point_and_primitive(query, hint);
+    hit = second.closest_point_and_primitive(query, hit);
     const Vec3 c(hit.first.x(), hit.first.y(), hit.first.z());
     const std::size_t f = face_of[std::size_t(hit.second - triangles.cbegin())];
     const auto& t = m.faces[f];

@@ -154,6 +154,22 @@ public:
     return s.ldlt->info() == Eigen::Success;
   }
 
+  /// Solves for every column of `B` at once: CHOLMOD's supernodal solve then
+  /// runs on blocks of columns (BLAS 3) instead of one column at a time.
+  bool solve_columns(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
+  {
+    State& s = *m_state;
+    if(!s.factored)
+      return false;
+    if(s.cholmod)
+    {
+      X = s.cholmod->solve(B);
+      return s.cholmod->info() == Eigen::Success;
+    }
+    X = s.ldlt->solve(B);
+    return s.ldlt->info() == Eigen::Success;
+  }
+
   /// Frees the numerical factor and keeps CHOLMOD's analysis. The stages keep
   /// one solver from system to system: without this, the factor of one stage's
   /// system (646 MB for the base at a million vertices) stays beside the next
@@ -211,6 +227,10 @@ private:
 };
 using Default_solver = Cholmod_solver;
 inline void release_factor(Cholmod_solver& solver) { solver.release_factor(); }
+inline bool solve_columns(Cholmod_solver& solver, const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
+{
+  return solver.solve_columns(B, X);
+}
 #else
 using Default_solver =
   CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> >;
@@ -220,6 +240,25 @@ using Default_solver =
 template <typename Solver>
 void release_factor(Solver&)
 {}
+
+/// Other solvers (models of `SparseLinearAlgebraTraits_d`) solve one column at a time.
+template <typename Solver>
+bool solve_columns(Solver& solver, const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
+{
+  using Vector = typename Solver::Vector;
+  X.resize(B.rows(), B.cols());
+  for(Eigen::Index col = 0; col < B.cols(); ++col)
+  {
+    Vector b(static_cast<std::size_t>(B.rows())), x(static_cast<std::size_t>(B.rows()));
+    for(Eigen::Index i = 0; i < B.rows(); ++i)
+      b.set(std::size_t(i), B(i, col));
+    if(!solver.linear_solver(b, x))
+      return false;
+    for(Eigen::Index i = 0; i < B.rows(); ++i)
+      X(i, col) = x(std::size_t(i));
+  }
+  return true;
+}
 
 /// Uniform Laplacian normalised by valence, (L x)_i = x_i - mean of the 1-ring.
 /// Dimensionless, so a system built on it does not depend on the mesh's units.
@@ -264,10 +303,24 @@ Sparse ring_operator_normal_product(const Mesh_arrays& m, const Diagonal& diagon
                                        m.ring.begin() + std::ptrdiff_t(m.ring_begin[k + 1]), i);
     return off_diagonal(k, std::size_t(slot - m.ring.begin()));
   };
+  // The whole matrix lives through the extraction: its storage is estimated
+  // (3 valences and the diagonal per column, short on irregular meshes) and
+  // trimmed at the end. A part of it is a system's temporary: its storage is
+  // bounded by the rings that a column sums (every entry is written once, so
+  // the bound costs address space, not memory) and nothing is moved.
   std::size_t estimate = 0;
   for(int i = 0; i < n; ++i)
-    if(columns == nullptr || (*columns)[std::size_t(i)])
-      estimate += 3 * m.valence(std::size_t(i)) + 1;
+  {
+    const std::size_t ui = std::size_t(i);
+    if(columns == nullptr)
+      estimate += 3 * m.valence(ui) + 1;
+    else if((*columns)[ui])
+    {
+      estimate += m.valence(ui) + 1;
+      for(std::size_t r = m.ring_begin[ui]; r < m.ring_begin[ui + 1]; ++r)
+        estimate += m.valence(m.ring[r]) + 1;
+    }
+  }
   Sparse A(n, n);
   A.reserve(Eigen::Index(estimate));
   std::vector<std::size_t> around;
@@ -315,9 +368,8 @@ Sparse ring_operator_normal_product(const Mesh_arrays& m, const Diagonal& diagon
       A.insertBack(j, i) = sum[std::size_t(j)];
   }
   A.finalize();
-  // the estimate is short on irregular meshes and the storage then doubled:
-  // give the surplus back, since this matrix lives through the whole extraction
-  A.data().squeeze();
+  if(columns == nullptr)
+    A.data().squeeze(); // the estimate was short and the storage doubled
   return A;
 }
 
@@ -540,7 +592,8 @@ bool factor_free_block(const Sparse& A, const std::vector<Eigen::Index>& slot, E
 /// added to the free block as it is built, so that a large A is not copied to
 /// add it. A + diag(d) must be symmetric positive definite on the free unknowns.
 /// With `factored`, `solver` already holds the factor of this free block (the
-/// same A, pinned set and d): only the right-hand side is formed.
+/// same A, pinned set and d): only the right-hand side is formed. An empty `B`
+/// stands for zero (a fill's load, without a matrix of zeros over every vertex).
 template <typename Solver>
 Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::vector<char>& pinned,
                           Eigen::MatrixXd& X, Solver& solver, const std::vector<double>* diagonal = nullptr,
@@ -556,11 +609,16 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
   if(nf == 0)
     return status;
 
-  using Vector = typename Solver::Vector;
-  Eigen::MatrixXd rhs(nf, B.cols());
-  for(Eigen::Index i = 0; i < n; ++i)
-    if(slot[std::size_t(i)] >= 0)
-      rhs.row(slot[std::size_t(i)]) = B.row(i);
+  Eigen::MatrixXd rhs;
+  if(B.size() == 0)
+    rhs.setZero(nf, X.cols());
+  else
+  {
+    rhs.resize(nf, B.cols());
+    for(Eigen::Index i = 0; i < n; ++i)
+      if(slot[std::size_t(i)] >= 0)
+        rhs.row(slot[std::size_t(i)]) = B.row(i);
+  }
   // the pinned columns go to the right-hand side
   for(Eigen::Index c = 0; c < A.outerSize(); ++c)
     if(slot[std::size_t(c)] < 0)
@@ -573,30 +631,25 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
     status.reason = "the sparse factorization failed (the system is singular or not positive definite)";
     return status;
   }
-  for(Eigen::Index col = 0; col < B.cols(); ++col)
+  Eigen::MatrixXd solution;
+  if(!solve_columns(solver, rhs, solution))
   {
-    Vector b(static_cast<std::size_t>(nf)), x(static_cast<std::size_t>(nf));
-    for(Eigen::Index i = 0; i < nf; ++i)
-      b.set(std::size_t(i), rhs(i, col));
-    if(!solver.linear_solver(b, x))
-    {
-      status.success = false;
-      status.reason = "the sparse solve failed";
-      return status;
-    }
-    for(Eigen::Index i = 0; i < n; ++i)
-      if(slot[std::size_t(i)] >= 0)
-      {
-        const double v = x(std::size_t(slot[std::size_t(i)]));
-        if(!std::isfinite(v))
-        {
-          status.success = false;
-          status.reason = "the linear system produced a value that is not finite (ill-conditioned system)";
-          return status;
-        }
-        X(i, col) = v;
-      }
+    status.success = false;
+    status.reason = "the sparse solve failed";
+    return status;
   }
+  for(Eigen::Index i = 0; i < n; ++i)
+    if(slot[std::size_t(i)] >= 0)
+    {
+      const auto row = solution.row(slot[std::size_t(i)]);
+      if(!row.allFinite())
+      {
+        status.success = false;
+        status.reason = "the linear system produced a value that is not finite (ill-conditioned system)";
+        return status;
+      }
+      X.row(i) = row;
+    }
   return status;
 }
 
