@@ -140,35 +140,11 @@ public:
     return s.factored;
   }
 
-  bool linear_solver(const Vector& B, Vector& X)
-  {
-    State& s = *m_state;
-    if(!s.factored)
-      return false;
-    if(s.cholmod)
-    {
-      X = s.cholmod->solve(B);
-      return s.cholmod->info() == Eigen::Success;
-    }
-    X = s.ldlt->solve(B);
-    return s.ldlt->info() == Eigen::Success;
-  }
+  bool linear_solver(const Vector& B, Vector& X) { return solve_with_factor(B, X); }
 
   /// Solves for every column of `B` at once: CHOLMOD's supernodal solve then
   /// runs on blocks of columns (BLAS 3) instead of one column at a time.
-  bool solve_columns(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
-  {
-    State& s = *m_state;
-    if(!s.factored)
-      return false;
-    if(s.cholmod)
-    {
-      X = s.cholmod->solve(B);
-      return s.cholmod->info() == Eigen::Success;
-    }
-    X = s.ldlt->solve(B);
-    return s.ldlt->info() == Eigen::Success;
-  }
+  bool solve_columns(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) { return solve_with_factor(B, X); }
 
   /// Frees the numerical factor and keeps CHOLMOD's analysis. The stages keep
   /// one solver from system to system: without this, the factor of one stage's
@@ -213,6 +189,21 @@ private:
     bool factored = false;
     std::size_t analyses = 0;
   };
+
+  template <typename Right_hand_side, typename Solution>
+  bool solve_with_factor(const Right_hand_side& B, Solution& X)
+  {
+    State& s = *m_state;
+    if(!s.factored)
+      return false;
+    if(s.cholmod)
+    {
+      X = s.cholmod->solve(B);
+      return s.cholmod->info() == Eigen::Success;
+    }
+    X = s.ldlt->solve(B);
+    return s.ldlt->info() == Eigen::Success;
+  }
 
   static bool same_pattern(const Pattern& p, const Matrix::EigenType& M)
   {
