@@ -658,13 +658,14 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
     for(Eigen::Index i = 0; i < M.rows(); ++i)
       rhs.set(std::size_t(i), b(i));
     ASSERT_TRUE(solver.linear_solver(rhs, x));
-    const Eigen::VectorXd ref = Eigen::SimplicialLDLT<RI::Sparse>(M).solve(b);
+    const Eigen::SimplicialLDLT<RI::Sparse> reference(M);
+    const Eigen::VectorXd ref = reference.solve(b);
     EXPECT_LT((Eigen::VectorXd(x) - ref).norm(), 1e-9 * ref.norm());
     // every column at once (CHOLMOD's blocked solve) is each column's solve
     Eigen::MatrixXd columns(M.rows(), 3), solved;
     columns << b, b.reverse(), Eigen::VectorXd::Ones(M.rows());
     ASSERT_TRUE(RI::solve_columns(solver, columns, solved));
-    const Eigen::MatrixXd expected = Eigen::SimplicialLDLT<RI::Sparse>(M).solve(columns);
+    const Eigen::MatrixXd expected = reference.solve(columns);
     EXPECT_LT((solved - expected).norm(), 1e-9 * expected.norm());
   };
   Solver large(0); // every system is large enough for CHOLMOD
