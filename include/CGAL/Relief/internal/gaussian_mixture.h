@@ -35,25 +35,68 @@ inline double quantile(std::vector<double> v, double q)
   return v[k];
 }
 
+/// The samples of a fit, those exactly zero held as a count: outside a refill
+/// region the base is the input itself, so most heights are zero there (five
+/// in six at a million vertices), and they enter the fit as one sample of that
+/// multiplicity. The order statistics are those of the whole set.
+struct Samples_with_zeros
+{
+  std::vector<double> nonzero; // in their order in the input
+  std::size_t zeros = 0;
+
+  explicit Samples_with_zeros(const std::vector<double>& g)
+  {
+    nonzero.reserve(g.size());
+    for(double x : g)
+    {
+      if(x != 0.)
+        nonzero.push_back(x);
+      else
+        ++zeros;
+    }
+  }
+  std::size_t size() const { return nonzero.size() + zeros; }
+
+  /// quantile() of the whole set
+  double quantile(double q) const
+  {
+    const std::size_t k = std::min(size() - 1, std::size_t(q * double(size() - 1) + 0.5));
+    std::vector<double> v = nonzero;
+    const auto positive = std::partition(v.begin(), v.end(), [](double x) { return x < 0.; });
+    const std::size_t below = std::size_t(positive - v.begin());
+    if(k >= below && k < below + zeros)
+      return 0.;
+    const auto kth = v.begin() + std::ptrdiff_t(k < below ? k : k - zeros);
+    std::nth_element(k < below ? v.begin() : positive, kth, k < below ? positive : v.end());
+    return *kth;
+  }
+  double max() const
+  {
+    const double top = nonzero.empty() ? 0. : *std::max_element(nonzero.begin(), nonzero.end());
+    return zeros > 0 ? std::max(top, 0.) : top;
+  }
+};
+
 /// Fits the mixture to `g` (heights oriented so that relief is positive).
 /// `sigma_floor` keeps a noise-free background (all heights exactly zero) from
 /// collapsing to a Dirac, which would leave the threshold undefined.
 inline Mixture_fit fit_two_gaussians(const std::vector<double>& g, double sigma_floor)
 {
   Mixture_fit fit;
-  const std::size_t n = g.size();
-  if(n == 0)
+  if(g.empty())
     return fit;
+  Samples_with_zeros samples(g);
+  const std::size_t n = samples.size(), zeros = samples.zeros;
   // Start from a two-means split seeded at the 10% and 90% quantiles: no
   // assumption on which class is the majority (inside a refill region the
   // relief usually is).
-  double c0 = quantile(g, 0.1), c1 = quantile(g, 0.9);
+  double c0 = samples.quantile(0.1), c1 = samples.quantile(0.9);
   // a relief on fewer than a tenth of the vertices: seed its class at the top
   if(!(c1 - c0 > sigma_floor))
-    c1 = *std::max_element(g.begin(), g.end());
+    c1 = samples.max();
   if(!(c1 - c0 > sigma_floor))
   {
-    fit.mean[0] = quantile(g, 0.5);
+    fit.mean[0] = samples.quantile(0.5);
     fit.sigma[0] = sigma_floor;
     return fit; // a single level: nothing stands out
   }
@@ -64,13 +107,14 @@ inline Mixture_fit fit_two_gaussians(const std::vector<double>& g, double sigma_
     s[0] = s[1] = q[0] = q[1] = 0.;
     cnt[0] = cnt[1] = 0;
     const double cut = 0.5 * (c0 + c1);
-    for(double x : g)
+    for(double x : samples.nonzero)
     {
       const int c = x > cut ? 1 : 0;
       s[c] += x;
       q[c] += x * x;
       ++cnt[c];
     }
+    cnt[0. > cut ? 1 : 0] += zeros;
     if(cnt[0] == 0 || cnt[1] == 0)
       break;
     const double n0 = s[0] / double(cnt[0]), n1 = s[1] / double(cnt[1]);
@@ -81,7 +125,7 @@ inline Mixture_fit fit_two_gaussians(const std::vector<double>& g, double sigma_
   }
   if(cnt[0] == 0 || cnt[1] == 0)
   {
-    fit.mean[0] = quantile(g, 0.5);
+    fit.mean[0] = samples.quantile(0.5);
     fit.sigma[0] = sigma_floor;
     return fit;
   }
@@ -94,39 +138,52 @@ inline Mixture_fit fit_two_gaussians(const std::vector<double>& g, double sigma_
     fit.weight[c] = double(cnt[c]) / double(n);
   }
 
-  std::vector<double> r1(n);
+  // the relief's responsibility for a sample, and the sample's log-likelihood
+  const auto expectation = [&fit](double x, double& log_likelihood) {
+    double p[2];
+    for(int c = 0; c < 2; ++c)
+    {
+      const double z = (x - fit.mean[c]) / fit.sigma[c];
+      p[c] = fit.weight[c] / fit.sigma[c] * std::exp(-0.5 * z * z);
+    }
+    const double sum = p[0] + p[1];
+    log_likelihood = std::log(std::max(sum, 1e-300));
+    return sum > 0. ? p[1] / sum : (x > fit.mean[1] ? 1. : 0.);
+  };
+  std::vector<double> r1(n - zeros);
   double previous = -std::numeric_limits<double>::infinity();
   for(int it = 0; it < 300; ++it)
   {
-    double loglik = 0.;
-    for(std::size_t i = 0; i < n; ++i)
+    double loglik = 0., zero_loglik = 0.;
+    std::size_t i = 0;
+    for(double x : samples.nonzero)
     {
-      double p[2];
-      for(int c = 0; c < 2; ++c)
-      {
-        const double z = (g[i] - fit.mean[c]) / fit.sigma[c];
-        p[c] = fit.weight[c] / fit.sigma[c] * std::exp(-0.5 * z * z);
-      }
-      const double s = p[0] + p[1];
-      r1[i] = s > 0. ? p[1] / s : (g[i] > fit.mean[1] ? 1. : 0.);
-      loglik += std::log(std::max(s, 1e-300));
+      double l;
+      r1[i++] = expectation(x, l);
+      loglik += l;
     }
-    double wsum[2] = {0., 0.}, msum[2] = {0., 0.};
-    for(std::size_t i = 0; i < n; ++i)
+    const double r_zero = zeros > 0 ? expectation(0., zero_loglik) : 0.;
+    loglik += double(zeros) * zero_loglik;
+    double wsum[2] = {double(zeros) * (1. - r_zero), double(zeros) * r_zero}, msum[2] = {0., 0.};
+    i = 0;
+    for(double x : samples.nonzero)
     {
       wsum[1] += r1[i];
       wsum[0] += 1. - r1[i];
-      msum[1] += r1[i] * g[i];
-      msum[0] += (1. - r1[i]) * g[i];
+      msum[1] += r1[i] * x;
+      msum[0] += (1. - r1[i]) * x;
+      ++i;
     }
     if(wsum[1] < 0.5 || wsum[0] < 0.5)
       break; // one component emptied: keep the last complete fit
-    double vsum[2] = {0., 0.};
     const double m0 = msum[0] / wsum[0], m1 = msum[1] / wsum[1];
-    for(std::size_t i = 0; i < n; ++i)
+    double vsum[2] = {double(zeros) * (1. - r_zero) * m0 * m0, double(zeros) * r_zero * m1 * m1};
+    i = 0;
+    for(double x : samples.nonzero)
     {
-      vsum[1] += r1[i] * (g[i] - m1) * (g[i] - m1);
-      vsum[0] += (1. - r1[i]) * (g[i] - m0) * (g[i] - m0);
+      vsum[1] += r1[i] * (x - m1) * (x - m1);
+      vsum[0] += (1. - r1[i]) * (x - m0) * (x - m0);
+      ++i;
     }
     fit.mean[0] = m0;
     fit.mean[1] = m1;
