@@ -20,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -394,6 +395,102 @@ TEST(FillBaseSurface, KeepsTheCurvatureOfAJitteredClosedSphere)
     ASSERT_TRUE(r.success) << r.message;
     EXPECT_LT(RS::base_rms_error(g.base, base, g.label) / g.relief_height, 0.01) << (lowered ? "lowered" : "raised");
   }
+}
+
+TEST(FillBaseSurface, OnTheRegionAndFourRingsAsOnTheWholeMesh)
+{
+  // The extraction fills and measures on the region and four rings around it:
+  // both fills and the heights must come out as on the whole mesh, to the bit.
+  namespace RI = CGAL::Relief::internal;
+  for(RS::Base b : {RS::Base::plane, RS::Base::sphere, RS::Base::closed_sphere})
+  {
+    const RS::Ground_truth g = b == RS::Base::closed_sphere
+                                 ? RS::generate(RS::labelled_case(b, RS::Shape::several, false, 80))
+                                 : make_case(b, RS::Shape::domes, false, true, 50);
+    const RI::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+    const RI::Mesh_arrays& m = c.arrays;
+    const std::size_t n = m.number_of_vertices();
+    std::vector<char> relief(n), fixed = m.on_border;
+    for(std::size_t v = 0; v < n; ++v)
+      relief[v] = g.label[c.number[v]] != 0;
+    std::vector<char> region = RI::dilate(m, relief, 2);
+    for(std::size_t v = 0; v < n; ++v)
+      region[v] = region[v] && !fixed[v];
+    // positions (with their normals) then the normal fill, as the refinement runs them
+    const auto fill = [&](const RI::Mesh_arrays& mesh, const std::vector<char>& reg, const std::vector<char>& fix,
+                          std::size_t used, std::vector<RI::Vec3>& positions, std::vector<RI::Vec3>& base,
+                          std::vector<double>& heights) {
+      RI::Default_solver solver;
+      Eigen::MatrixXd normals;
+      positions = mesh.points;
+      ASSERT_TRUE(RI::fill_base_core(mesh, reg, positions, solver, true, nullptr, &fix, &normals, used).success);
+      base = mesh.points;
+      ASSERT_TRUE(RI::fill_base_core(mesh, reg, base, solver, false, nullptr, &fix, &normals, used).success);
+      heights = RI::heights_core(mesh, base, &reg);
+    };
+    std::vector<RI::Vec3> whole_positions, whole_base;
+    std::vector<double> whole_heights;
+    fill(m, region, fixed, 0, whole_positions, whole_base, whole_heights);
+    for(int rings : {4, 1})
+    {
+      const RI::Submesh part(m, region, rings);
+      ASSERT_LT(part.vertex.size(), n) << RS::name(b);
+      std::vector<RI::Vec3> part_positions, part_base;
+      std::vector<double> part_heights;
+      fill(part.arrays, part.gather(region), part.gather(fixed), m.number_of_used_vertices(), part_positions,
+           part_base, part_heights);
+      std::size_t differ = 0;
+      for(std::size_t k = 0; k < part.vertex.size(); ++k)
+      {
+        const std::size_t v = part.vertex[k];
+        differ += part_positions[k] != whole_positions[v] || part_base[k] != whole_base[v] ||
+                  part_heights[k] != whole_heights[v];
+      }
+      // one ring cuts the stencils and fans: the comparison sees it
+      if(rings == 4)
+        EXPECT_EQ(differ, 0u) << RS::name(b);
+      else
+        EXPECT_GT(differ, 0u) << RS::name(b);
+    }
+  }
+}
+
+TEST(SegmentRelief, ZeroHeightsEnterTheMixtureAsOneWeightedSample)
+{
+  namespace RI = CGAL::Relief::internal;
+  // a noisy background, a relief, and about five times as many heights exactly zero
+  std::vector<double> g, almost;
+  unsigned state = 12345u;
+  const auto uniform = [&state]() {
+    state = state * 1664525u + 1013904223u;
+    return (double(state >> 8) + 0.5) / double(1u << 24);
+  };
+  for(int i = 0; i < 4000; ++i)
+  {
+    g.push_back(i % 4 == 3 ? 1. + 0.1 * (uniform() - 0.5) : 0.01 * (uniform() + uniform() + uniform() - 1.5));
+    for(int k = int(10. * uniform()); k >= 0; --k)
+      g.push_back(0.);
+  }
+  const std::size_t zeros = std::size_t(std::count(g.begin(), g.end(), 0.));
+  for(double x : g)
+    almost.push_back(x == 0. ? 1e-300 : x); // not zero, hence one sample each
+  const RI::Samples_with_zeros samples(g);
+  EXPECT_GT(zeros, 4u * 4000u);
+  EXPECT_EQ(samples.zeros, zeros);
+  for(double q : {0., 0.1, 0.4, 0.5, 0.85, 0.9, 1.})
+    EXPECT_EQ(samples.quantile(q), RI::quantile(g, q)) << q;
+  EXPECT_EQ(samples.max(), *std::max_element(g.begin(), g.end()));
+  const RI::Mixture_fit fit = RI::fit_two_gaussians(g, 1e-4), reference = RI::fit_two_gaussians(almost, 1e-4);
+  ASSERT_TRUE(fit.has_relief_component);
+  EXPECT_EQ(fit.iterations, reference.iterations);
+  for(int c = 0; c < 2; ++c)
+  {
+    EXPECT_NEAR(fit.weight[c], reference.weight[c], 1e-12);
+    EXPECT_NEAR(fit.mean[c], reference.mean[c], 1e-12);
+    EXPECT_NEAR(fit.sigma[c], reference.sigma[c], 1e-12);
+  }
+  EXPECT_NEAR(fit.weight[1], 1000. / double(g.size()), 1e-3);
+  EXPECT_NEAR(fit.mean[1], 1., 0.01);
 }
 
 TEST(MeshArrays, MaxWeightedNormalsAreExactOnASphere)

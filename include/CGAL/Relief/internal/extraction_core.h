@@ -775,10 +775,13 @@ inline auto footprint_edges(const Mesh_arrays& m, const std::vector<Vec3>& offse
 /// `filled_normals`, a position fill also solves for the normals (one
 /// factorization, six right-hand sides) and stores them, and a normal fill of
 /// the same region and input takes them from there instead of solving again.
+/// `used_vertices`, when `m` is a Submesh around the region, is the number of
+/// used vertices of the whole mesh (0: those of `m`).
 template <typename Solver>
 Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& region, std::vector<Vec3>& base,
                             Solver& solver, bool fill_positions = false, const Sparse* bilaplacian = nullptr,
-                            const std::vector<char>* fixed = nullptr, Eigen::MatrixXd* filled_normals = nullptr)
+                            const std::vector<char>* fixed = nullptr, Eigen::MatrixXd* filled_normals = nullptr,
+                            std::size_t used_vertices = 0)
 {
   const std::size_t n = m.number_of_vertices();
   const std::vector<char>& never_moves = fixed != nullptr ? *fixed : m.on_border;
@@ -808,16 +811,16 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
       base = to_points(X);
     return status;
   }
-  Eigen::MatrixXd N;
-  if(filled_normals != nullptr && filled_normals->rows() == Eigen::Index(n))
-    N = *filled_normals;
-  else
+  Eigen::MatrixXd solved_normals;
+  const bool given_normals = filled_normals != nullptr && filled_normals->rows() == Eigen::Index(n);
+  if(!given_normals)
   {
-    N = to_matrix(vertex_normals(m, base));
-    status = solve_pinned(region_bilaplacian(), Eigen::MatrixXd(), pinned, N, solver);
+    solved_normals = to_matrix(vertex_normals(m, base));
+    status = solve_pinned(region_bilaplacian(), Eigen::MatrixXd(), pinned, solved_normals, solver);
     if(!status.success)
       return status;
   }
+  const Eigen::MatrixXd& N = given_normals ? *filled_normals : solved_normals;
   // The two integrations below solve one Laplacian (the region's faces, the
   // same pins): with a solver of their own, its factor outlasts the cotangent
   // solve between them (a factorization of 0.7 s fewer at a million vertices).
@@ -839,7 +842,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     // (the second inflated such a sphere by 0.06 where the first found nothing;
     // the clean closed spheres of the evaluation are pinned on 25% and more).
     const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
-    if(10 * number_free > 9 * m.number_of_used_vertices())
+    if(10 * number_free > 9 * (used_vertices > 0 ? used_vertices : m.number_of_used_vertices()))
       return status;
     for(std::size_t i = 0; i < n; ++i)
       if(!pinned[i])

@@ -15,6 +15,7 @@
 #include <iomanip>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <type_traits>
 
@@ -613,21 +614,48 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   const int band_rings = smooth_fill ? std::max(1, int(std::ceil(2. * out.detail_scale / input.mean_edge_length))) : 0;
   // the normals filled with the positions of the last round, while its region stands
   Eigen::MatrixXd filled_normals;
+  // The fill of a clean surface and its heights read the region and four rings
+  // around it only: the 2-ring stencils of the free vertices, the normals of
+  // their pinned neighbours (whose fans reach a ring farther) and the faces
+  // that the heights search, with their vertices' normals. On that part,
+  // numbered in the mesh's order, every sum runs as on the whole mesh, so the
+  // results are the same, without arrays over every vertex and face (1M
+  // vertices: 0.25M in the part).
+  std::unique_ptr<Submesh> part;
+  const std::size_t used_vertices = input.number_of_used_vertices();
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
     if(round + 1 >= opt.refinement_iterations)
       final_round = true;
     std::vector<Vec3> base = input.points;
-    const Solve_status s =
-      smooth_fill ? smoothing_fill_core(input, region, base, solver, bilaplacian(), data_weight, fixed, band_rings)
-                  : fill_base_core(input, region, base, solver, !final_round, bilaplacian.if_built(), &fixed,
-                                   &filled_normals);
+    std::vector<double> h;
+    Solve_status s;
+    if(smooth_fill)
+    {
+      s = smoothing_fill_core(input, region, base, solver, bilaplacian(), data_weight, fixed, band_rings);
+      if(s.success)
+        h = heights_core(input, base);
+    }
+    else
+    {
+      if(!part)
+        part = std::make_unique<Submesh>(input, region, 4);
+      const std::vector<char> part_region = part->gather(region), part_fixed = part->gather(fixed);
+      std::vector<Vec3> part_base = part->arrays.points;
+      s = fill_base_core(part->arrays, part_region, part_base, solver, !final_round, nullptr, &part_fixed,
+                         &filled_normals, used_vertices);
+      if(s.success)
+      {
+        part->scatter(part_base, base);
+        h.assign(n, 0.);
+        part->scatter(heights_core(part->arrays, part_base, &part_region), h);
+      }
+    }
     if(!s.success)
     {
       out.status = s;
       break;
     }
-    std::vector<double> h = heights_core(input, base, smooth_fill ? nullptr : &region);
     // Outside the region the base is the input itself and every height is zero:
     // those vertices say nothing about the background's spread. The outer rings
     // of the region were background when it was grown; the heights there that
@@ -695,6 +723,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     {
       region.swap(next_region);
       filled_normals.resize(0, 3);
+      part.reset();
     }
     if(final_round)
       break;

@@ -26,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -347,6 +348,53 @@ inline Mesh_arrays restrict_to_region(const Mesh_arrays& m, const std::vector<ch
   build_rings(r);
   return r;
 }
+
+/// The vertices of `m` within `rings` rings of `set` and the faces among them,
+/// numbered in the order of `m` (vertices and faces), so that the rings are
+/// sorted as in `m` and every sum over them runs in the same order. The
+/// vertices inside `rings - 1` rings keep their whole rings and fans; the
+/// border and the mean edge length are those of `m`.
+struct Submesh
+{
+  Mesh_arrays arrays;
+  std::vector<std::size_t> vertex; // the index in `m` of each vertex
+
+  Submesh(const Mesh_arrays& m, const std::vector<char>& set, int rings)
+  {
+    const std::vector<char> kept = dilate(m, set, rings);
+    std::vector<std::size_t> local(m.number_of_vertices(), std::numeric_limits<std::size_t>::max());
+    for(std::size_t i = 0; i < kept.size(); ++i)
+      if(kept[i])
+      {
+        local[i] = vertex.size();
+        vertex.push_back(i);
+        arrays.points.push_back(m.points[i]);
+        arrays.on_border.push_back(m.on_border[i]);
+      }
+    for(const auto& f : m.faces)
+      if(kept[f[0]] && kept[f[1]] && kept[f[2]])
+        arrays.faces.push_back({local[f[0]], local[f[1]], local[f[2]]});
+    build_rings(arrays);
+    arrays.mean_edge_length = m.mean_edge_length;
+  }
+
+  /// the values of `full` (one per vertex of `m`) on the submesh
+  template <typename T>
+  std::vector<T> gather(const std::vector<T>& full) const
+  {
+    std::vector<T> part(vertex.size());
+    for(std::size_t k = 0; k < vertex.size(); ++k)
+      part[k] = full[vertex[k]];
+    return part;
+  }
+  /// writes `part` (one value per vertex of the submesh) into `full`
+  template <typename T>
+  void scatter(const std::vector<T>& part, std::vector<T>& full) const
+  {
+    for(std::size_t k = 0; k < vertex.size(); ++k)
+      full[vertex[k]] = part[k];
+  }
+};
 
 /// Connected components of the vertices in `set` along mesh edges: 0 outside
 /// the set, then 1, 2, ... by decreasing vertex count (ties by first vertex).
