@@ -619,8 +619,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // their pinned neighbours (whose fans reach a ring farther) and the faces
   // that the heights search, with their vertices' normals. On that part,
   // numbered in the mesh's order, every sum runs as on the whole mesh, so the
-  // results are the same, without arrays over every vertex and face (1M
-  // vertices: 0.25M in the part).
+  // results are the same, without arrays over every vertex and face.
   std::unique_ptr<Submesh> part;
   const std::size_t used_vertices = input.number_of_used_vertices();
   for(int round = 0; round < opt.refinement_iterations; ++round)
