@@ -26,11 +26,17 @@ struct Mixture_fit
   bool has_relief_component = false;
 };
 
+/// The rank of the `q` quantile among `count` > 0 sorted values.
+inline std::size_t quantile_rank(std::size_t count, double q)
+{
+  return std::min(count - 1, std::size_t(q * double(count - 1) + 0.5));
+}
+
 inline double quantile(std::vector<double> v, double q)
 {
   if(v.empty())
     return 0.;
-  const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
+  const std::size_t k = quantile_rank(v.size(), q);
   std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
   return v[k];
 }
@@ -60,7 +66,7 @@ struct Samples_with_zeros
   /// quantile() of the whole set
   double quantile(double q) const
   {
-    const std::size_t k = std::min(size() - 1, std::size_t(q * double(size() - 1) + 0.5));
+    const std::size_t k = quantile_rank(size(), q);
     std::vector<double> v = nonzero;
     const auto positive = std::partition(v.begin(), v.end(), [](double x) { return x < 0.; });
     const std::size_t below = std::size_t(positive - v.begin());
@@ -154,36 +160,32 @@ inline Mixture_fit fit_two_gaussians(const std::vector<double>& g, double sigma_
   double previous = -std::numeric_limits<double>::infinity();
   for(int it = 0; it < 300; ++it)
   {
+    const std::vector<double>& x = samples.nonzero;
     double loglik = 0., zero_loglik = 0.;
-    std::size_t i = 0;
-    for(double x : samples.nonzero)
+    for(std::size_t i = 0; i < x.size(); ++i)
     {
       double l;
-      r1[i++] = expectation(x, l);
+      r1[i] = expectation(x[i], l);
       loglik += l;
     }
     const double r_zero = zeros > 0 ? expectation(0., zero_loglik) : 0.;
     loglik += double(zeros) * zero_loglik;
     double wsum[2] = {double(zeros) * (1. - r_zero), double(zeros) * r_zero}, msum[2] = {0., 0.};
-    i = 0;
-    for(double x : samples.nonzero)
+    for(std::size_t i = 0; i < x.size(); ++i)
     {
       wsum[1] += r1[i];
       wsum[0] += 1. - r1[i];
-      msum[1] += r1[i] * x;
-      msum[0] += (1. - r1[i]) * x;
-      ++i;
+      msum[1] += r1[i] * x[i];
+      msum[0] += (1. - r1[i]) * x[i];
     }
     if(wsum[1] < 0.5 || wsum[0] < 0.5)
       break; // one component emptied: keep the last complete fit
     const double m0 = msum[0] / wsum[0], m1 = msum[1] / wsum[1];
     double vsum[2] = {double(zeros) * (1. - r_zero) * m0 * m0, double(zeros) * r_zero * m1 * m1};
-    i = 0;
-    for(double x : samples.nonzero)
+    for(std::size_t i = 0; i < x.size(); ++i)
     {
-      vsum[1] += r1[i] * (x - m1) * (x - m1);
-      vsum[0] += (1. - r1[i]) * (x - m0) * (x - m0);
-      ++i;
+      vsum[1] += r1[i] * (x[i] - m1) * (x[i] - m1);
+      vsum[0] += (1. - r1[i]) * (x[i] - m0) * (x[i] - m0);
     }
     fit.mean[0] = m0;
     fit.mean[1] = m1;
