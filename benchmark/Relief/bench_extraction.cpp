@@ -10,6 +10,10 @@
 //                     of the uniform graph Laplacian with the boundary fixed
 //   FairKnownRegion   CGAL::Polygon_mesh_processing::fair() on the true relief grown by two rings
 //   SmoothShapeStep   one step of CGAL::Polygon_mesh_processing::smooth_shape() on the whole mesh
+//   SolverThreshold   where the default solver hands a system to CHOLMOD: one factorization
+//                     and solve (3 right-hand sides) of the bilaplacian (second argument 1)
+//                     or the graph Laplacian (0) pinned on the border, by SimplicialLDLT
+//                     (third argument 0) and by CHOLMOD (1), on smaller meshes
 //
 //   bench_extraction [--benchmark_filter=/122$|/245$ ...]   (the side of the sample grid is the argument)
 
@@ -24,6 +28,7 @@
 #include <Eigen/SparseCholesky>
 #include <benchmark/benchmark.h>
 
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -161,6 +166,43 @@ void BM_SmoothShapeStep(benchmark::State& state)
   }
   state.counters["vertices"] = double(s.truth.mesh.number_of_vertices());
 }
+
+#if defined(CGAL_RELIEF_USE_CHOLMOD)
+void BM_SolverThreshold(benchmark::State& state)
+{
+  namespace RI = CGAL::Relief::internal;
+  const Mesh& m = scene(int(state.range(0))).truth.mesh;
+  const RI::Mesh_context<Mesh> context(m, get(CGAL::vertex_point, m));
+  const RI::Mesh_arrays& a = context.arrays;
+  RI::Sparse A;
+  if(state.range(1) == 1)
+    A = RI::bilaplacian(a);
+  else
+  {
+    std::vector<Eigen::Triplet<double> > t;
+    for(std::size_t i = 0; i < a.number_of_vertices(); ++i)
+    {
+      t.emplace_back(int(i), int(i), double(a.valence(i)));
+      for(std::size_t k = a.ring_begin[i]; k < a.ring_begin[i + 1]; ++k)
+        t.emplace_back(int(i), int(a.ring[k]), -1.);
+    }
+    A.resize(int(a.number_of_vertices()), int(a.number_of_vertices()));
+    A.setFromTriplets(t.begin(), t.end());
+  }
+  const bool cholmod = state.range(2) == 1;
+  for(auto _ : state)
+  {
+    RI::Cholmod_solver solver(cholmod ? 0 : std::numeric_limits<Eigen::Index>::max());
+    Eigen::MatrixXd X = RI::to_matrix(a.points);
+    if(!RI::solve_pinned(A, Eigen::MatrixXd(), a.on_border, X, solver).success)
+      state.SkipWithError("solve failed");
+    benchmark::DoNotOptimize(X.data());
+  }
+  state.counters["nonzeros"] = double(A.nonZeros());
+}
+// 1,600 to 122,500 vertices
+BENCHMARK(BM_SolverThreshold)->ArgsProduct({{40, 60, 100, 140, 200, 245, 350}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+#endif
 
 // sides 122, 245, 500, 1000: 14,884, 60,025, 250,000 and 1,000,000 vertices
 #define RELIEF_SIZES ->Arg(122)->Arg(245)->Arg(500)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)

@@ -14,7 +14,8 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" --target bench_extraction -j2 >/dev/null
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$build/benchmark/Relief/bench_extraction" --benchmark_out="$tmp/timings.json" --benchmark_out_format=json
+"$build/benchmark/Relief/bench_extraction" --benchmark_filter='^BM_(Extraction|LaplacianLDLT|FairKnownRegion|SmoothShapeStep)/' \
+  --benchmark_out="$tmp/timings.json" --benchmark_out_format=json
 # peak memory of the extraction alone at the largest size (mesh generation included)
 /usr/bin/time -v "$build/benchmark/Relief/bench_extraction" --benchmark_filter='Extraction/1000/' \
   2>"$tmp/time.txt" >/dev/null

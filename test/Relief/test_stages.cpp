@@ -714,8 +714,8 @@ TEST(Stages, RejectDegenerateGeometry)
 
 namespace {
 
-// L^T L + w I of the 5-point Laplacian on a k x k grid: the shape of eq. (1)
-CGAL::Relief::internal::Sparse grid_bilaplacian(int k, double w)
+// the 5-point Laplacian on a k x k grid
+CGAL::Relief::internal::Sparse grid_laplacian(int k)
 {
   using Sparse = CGAL::Relief::internal::Sparse;
   std::vector<Eigen::Triplet<double> > t;
@@ -731,9 +731,22 @@ CGAL::Relief::internal::Sparse grid_bilaplacian(int k, double w)
     }
   Sparse L(k * k, k * k);
   L.setFromTriplets(t.begin(), t.end());
-  Sparse I(k * k, k * k);
+  return L;
+}
+
+CGAL::Relief::internal::Sparse identity(int n)
+{
+  CGAL::Relief::internal::Sparse I(n, n);
   I.setIdentity();
-  return Sparse(Sparse(L.transpose()) * L + w * I);
+  return I;
+}
+
+// L^T L + w I of the grid's Laplacian: the shape of eq. (1)
+CGAL::Relief::internal::Sparse grid_bilaplacian(int k, double w)
+{
+  using Sparse = CGAL::Relief::internal::Sparse;
+  const Sparse L = grid_laplacian(k);
+  return Sparse(Sparse(L.transpose()) * L + w * identity(k * k));
 }
 
 } // namespace
@@ -791,6 +804,13 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
   check(at_threshold, RI::Sparse(A.triangularView<Eigen::Lower>()), true);
   Solver above_threshold(A.nonZeros() + 1);
   check(above_threshold, RI::Sparse(A.triangularView<Eigen::Lower>()), false);
+  // by default the stencil counts as well as the size: a bilaplacian goes to
+  // CHOLMOD, a Laplacian with more nonzeros but fewer per column does not
+  const RI::Sparse wide = grid_bilaplacian(90, 1e-3), narrow = RI::Sparse(grid_laplacian(150) + 1e-3 * identity(22500));
+  ASSERT_GT(narrow.nonZeros(), wide.nonZeros());
+  Solver by_default;
+  check(by_default, wide, true);
+  check(by_default, narrow, false);
 
   // not positive definite: a clear failure, no solution
   const RI::Sparse N = -A;

@@ -152,10 +152,25 @@ Solve_status cached_smoothed_normals(const Mesh_arrays& low, double scale, doubl
   return status;
 }
 
-/// Below this many nonzeros in the bilaplacian, the default solver factors a
-/// system with `SimplicialLDLT`, on one core (above it CHOLMOD's blocks use
-/// every core), and two factorizations at once take little memory.
+/// Below this many nonzeros in the bilaplacian (about 50,000 vertices), two
+/// factorizations at once take little memory, and each candidate's solver
+/// factors on one core (`SimplicialLDLT`): side by side they take both cores,
+/// as CHOLMOD's blocks would for one candidate at a time.
 constexpr Eigen::Index side_by_side_below = 1000000;
+
+/// A solver for one of the side-by-side candidates: its own, on one core.
+template <typename Solver>
+Solver side_by_side_solver()
+{
+  return Solver();
+}
+#if defined(CGAL_RELIEF_USE_CHOLMOD)
+template <>
+inline Cholmod_solver side_by_side_solver<Cholmod_solver>()
+{
+  return Cholmod_solver(side_by_side_below);
+}
+#endif
 
 /// The detail scale's candidates are independent solves (a low-pass, then the
 /// smoothed normals of the low-passed surface): on a system that one core
@@ -187,7 +202,7 @@ void cache_candidates_side_by_side(const Mesh_arrays& m, const std::vector<doubl
       [&](const tbb::blocked_range<std::size_t>& range) {
         for(std::size_t k = range.begin(); k != range.end(); ++k)
         {
-          Solver solver;
+          Solver solver = side_by_side_solver<Solver>();
           Mesh_arrays low = m;
           const auto known = cache.positions.find(missing[k]); // read only while the tasks run
           if(known != cache.positions.end())

@@ -35,10 +35,17 @@ using Sparse = Eigen::SparseMatrix<double>;
 /// A model of `SparseLinearAlgebraTraits_d` (the part `solve_pinned` uses) that
 /// factors large systems with CHOLMOD and small ones with Eigen's
 /// `SimplicialLDLT`. CHOLMOD's supernodes turn a large factorization into dense
-/// BLAS blocks: 1.6x faster than `SimplicialLDLT` on the smoothing's bilaplacian
-/// at 60K vertices (1.2M nonzeros), 6x at 250K; below a million nonzeros its
-/// analysis and workspace cost as much as they save or more (measured on every
-/// system of the extraction). CHOLMOD picks supernodal or simplicial by its own
+/// BLAS blocks; on a small one its analysis and workspace cost more than they
+/// save. Where the two cross depends on the stencil, whose width sets the
+/// factor's fill (`bench_extraction --benchmark_filter=SolverThreshold`, one
+/// factorization and three solves pinned on a plane's border, CHOLMOD's time
+/// over `SimplicialLDLT`'s): the bilaplacian (19 nonzeros per column) 0.96 at
+/// 30K nonzeros, 0.83 at 69K, 0.50 at 194K, 0.30 at 1.2M; the graph Laplacian
+/// (7 per column) 1.28 at 25K, 1.42 at 69K, 1.14 at 136K, 0.95 at 278K, 0.82
+/// at 418K, 0.53 at 855K. By default a system goes to CHOLMOD when its
+/// nonzeros times its nonzeros per column reach 10^6 (the bilaplacian from
+/// about 53K nonzeros, the Laplacian from about 140K). CHOLMOD picks
+/// supernodal or simplicial by its own
 /// rule; one fill-reducing ordering is computed, not CHOLMOD's default of
 /// several: AMD, whose analysis is cheap, below ten million nonzeros; METIS
 /// beyond, where its smaller factor is worth its slower analysis (the
@@ -72,9 +79,13 @@ public:
   using Vector = CGAL::Eigen_vector<double>;
   using NT = double;
   static constexpr Eigen::Index nested_dissection_from = 10000000;
+  static constexpr double cholmod_from_work = 1e6;
+
+  /// Systems whose nonzeros times nonzeros per column reach `cholmod_from_work` go to CHOLMOD.
+  Cholmod_solver() : m_state(std::make_shared<State>()) {}
 
   /// Systems with at least `cholmod_from_nonzeros` nonzeros go to CHOLMOD.
-  explicit Cholmod_solver(Eigen::Index cholmod_from_nonzeros = 1000000)
+  explicit Cholmod_solver(Eigen::Index cholmod_from_nonzeros)
     : m_state(std::make_shared<State>()), m_cholmod_from(cholmod_from_nonzeros)
   {}
 
@@ -92,7 +103,7 @@ public:
     s.factored = false;
     const Eigen::Index nonzeros = symmetric_nonzeros(M);
     // one factor held at a time: the previous one's memory goes back first
-    if(nonzeros < m_cholmod_from)
+    if(goes_to_ldlt(nonzeros, M.cols()))
     {
       s.cholmod.reset();
       s.ldlt = std::make_unique<Eigen::SimplicialLDLT<Matrix::EigenType> >(M);
@@ -177,6 +188,13 @@ public:
   }
 
 private:
+  bool goes_to_ldlt(Eigen::Index nonzeros, Eigen::Index columns) const
+  {
+    if(m_cholmod_from >= 0)
+      return nonzeros < m_cholmod_from;
+    return double(nonzeros) * double(nonzeros) < cholmod_from_work * double(std::max<Eigen::Index>(columns, 1));
+  }
+
   struct Pattern
   {
     std::vector<Matrix::EigenType::StorageIndex> outer, inner;
@@ -214,7 +232,7 @@ private:
   }
 
   std::shared_ptr<State> m_state;
-  Eigen::Index m_cholmod_from;
+  Eigen::Index m_cholmod_from = -1; // -1: by `cholmod_from_work`
 };
 using Default_solver = Cholmod_solver;
 inline void release_factor(Cholmod_solver& solver) { solver.release_factor(); }
