@@ -158,7 +158,9 @@ Solve_status cached_smoothed_normals(const Mesh_arrays& low, double scale, doubl
 /// as CHOLMOD's blocks would for one candidate at a time.
 constexpr Eigen::Index side_by_side_below = 1000000;
 
-/// A solver for one of the side-by-side candidates: its own, on one core.
+/// A solver for one of the side-by-side candidates: its own, on one core (two
+/// CHOLMOD factorizations at once, each with BLAS threads on both cores, made
+/// the textured and noisy scan cases 1.3 to 1.6 times slower).
 template <typename Solver>
 Solver side_by_side_solver()
 {
