@@ -209,16 +209,26 @@ TEST(SmoothNormals, CoarseSamplingCarriesTheLowPass)
       EXPECT_LT(mean, 2.) << RS::name(b) << ", radius " << radius;
     }
   }
-  // a mesh as fine as a million vertices over the same square: balls of 2 rings;
-  // a cut-off of 100 edge lengths needs the mesh's own sampling
+  // seeds within two reference spacings (diagonal / 100): a mesh as fine as a
+  // million vertices over the same square (7.07 edge lengths per reference
+  // spacing) gets balls of 4 rings, seeds 9 to about 12 rings apart; a cut-off
+  // of 100 edge lengths needs the mesh's own sampling, one of 150 edge lengths
+  // balls of one ring
   RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::disc, false, true, 100);
   I::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
   I::Mesh_arrays fine = c.arrays;
   const double diagonal = 2. * I::effective_smoothing_scale(fine, 0.);
   fine.mean_edge_length = diagonal / 1414.;
-  EXPECT_EQ(I::coarse_smoothing_radius(fine, diagonal / 2.), 2);
+  EXPECT_EQ(I::coarse_smoothing_radius(fine, diagonal / 2.), 4);
   EXPECT_EQ(I::coarse_smoothing_radius(fine, 100. * fine.mean_edge_length), 0);
-  EXPECT_EQ(I::coarse_smoothing_radius(fine, 300. * fine.mean_edge_length), 1);
+  EXPECT_EQ(I::coarse_smoothing_radius(fine, 150. * fine.mean_edge_length), 1);
+  EXPECT_EQ(I::coarse_smoothing_radius(fine, 300. * fine.mean_edge_length), 2);
+  // from 1.5 edge lengths per reference spacing (300 along the diagonal, 60K
+  // vertices on a square) balls of one ring: seeds at most 3 rings apart
+  fine.mean_edge_length = diagonal / 290.;
+  EXPECT_EQ(I::coarse_smoothing_radius(fine, diagonal / 2.), 0);
+  fine.mean_edge_length = diagonal / 310.;
+  EXPECT_EQ(I::coarse_smoothing_radius(fine, diagonal / 2.), 1);
 }
 
 TEST(SmoothNormals, CoarseSamplingFillsTheUnreliableNormals)

@@ -237,19 +237,20 @@ Solve_status smoothed_surface_normals_on_mesh(const Mesh_arrays& m, double scale
 }
 
 /// The radius of the balls of a coarse sampling (see coarse_sampling()) that
-/// carries eq. (1) as faithfully as the sampling the defaults were set at, or 0
+/// carries eq. (1) as faithfully as the samplings the defaults were set at, or 0
 /// when the mesh itself is no finer. Eq. (1) passes wavelengths above `scale`
-/// only, so its result varies on that scale: the sampling needs no spacing finer
-/// than the reference spacing (see reference_spacing()) or one hundredth of the
-/// cut-off (the default cut-off is 100 reference spacings), whichever is
-/// smaller. Seeds 2 r + 1 to about 3 r rings apart keep within k edge lengths
-/// for r = k / 3.
+/// only, so its result varies on that scale. The defaults hold on the suites'
+/// meshes, 90 to 186 edge lengths along the bounding-box diagonal: their
+/// vertices are 1.1 to 2.2 reference spacings apart (see reference_spacing()).
+/// Seeds 2 r + 1 to about 3 r rings apart stay within two such spacings (or
+/// two hundredths of the cut-off, whichever is smaller; the default cut-off is
+/// 100 reference spacings) for r = 2 k / 3, with k edge lengths per spacing.
 inline int coarse_smoothing_radius(const Mesh_arrays& m, double scale)
 {
   if(!(m.mean_edge_length > 0.))
     return 0;
   const double spacing = std::min(reference_spacing(m), scale / 100.);
-  return int(std::min(std::floor(spacing / m.mean_edge_length + 1e-9), 1e6)) / 3;
+  return int(std::min(std::floor(2. * spacing / m.mean_edge_length + 1e-9), 1e6)) / 3;
 }
 
 /// The coarse sampling on which eq. (1) with cut-off `scale` is solved over `m`:
