@@ -140,6 +140,23 @@ TEST_P(Synthetic_suite, MeetsTheQualityBar)
 
 INSTANTIATE_TEST_SUITE_P(AllCases, Synthetic_suite, testing::ValuesIn(all_cases()), case_name);
 
+// 90,000 vertices, more than 300 edge lengths along the diagonal: finer than the suites,
+// so eq. (1), eq. (3) and the first base go to the coarse sampling. With seeds
+// kept within one reference spacing instead of two this mesh was solved on
+// itself and one dome was lost (IoU 0.9718, base error 6.24%).
+TEST(ExtractRelief, FinerThanTheSuitesOnTheCoarseSampling)
+{
+  const RS::Case c = RS::labelled_case(RS::Base::saddle, RS::Shape::domes, true, 300, 0., false, 0., true);
+  const RS::Ground_truth g = RS::generate(c);
+  namespace I = CGAL::Relief::internal;
+  const I::Mesh_context<Mesh> ctx(g.mesh, get(CGAL::vertex_point, g.mesh));
+  ASSERT_EQ(I::coarse_smoothing_radius(ctx.arrays, I::effective_smoothing_scale(ctx.arrays, 0.)), 1);
+  const auto r = CGAL::Relief::extract_relief(g.mesh);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_GE(RS::label_iou(r.is_relief, g.label), 0.97);
+  EXPECT_LE(RS::base_rms_error(g.base, r.base_points, g.label), 0.03 * g.relief_height);
+}
+
 TEST(ExtractRelief, PaperChainAloneIsWorseThanTheRefinedOne)
 {
   // refinement_iterations(0) is the method of the paper alone; on a dome
