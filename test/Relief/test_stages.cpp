@@ -333,12 +333,14 @@ TEST(ReconstructBaseSurface, CoarseSamplingFindsTheSameHeights)
         ASSERT_TRUE(
           I::coarse_reconstructed_base(m, smoothed, m.on_border, I::coarse_sampling(m, radius), coarse, solver).success);
         const std::vector<double> heights = I::heights_core(m, coarse);
-        double off = 0., fine_error = 0., coarse_error = 0.;
+        const std::vector<double> over_plane = I::tangent_plane_heights(m, coarse);
+        double off = 0., fine_error = 0., coarse_error = 0., plane_off = 0.;
         for(std::size_t v = 0; v < m.number_of_vertices(); ++v)
         {
           if(m.on_border[v])
             ASSERT_EQ(coarse[v], m.points[v]) << "the border is the constraint";
           off = std::max(off, std::abs(heights[v] - fine_heights[v]));
+          plane_off = std::max(plane_off, std::abs(over_plane[v] - heights[v]));
           const double truth = g.height[c.number[v]];
           fine_error += std::pow(fine_heights[v] - truth, 2);
           coarse_error += std::pow(heights[v] - truth, 2);
@@ -351,6 +353,12 @@ TEST(ReconstructBaseSurface, CoarseSamplingFindsTheSameHeights)
         EXPECT_LT(std::sqrt(coarse_error / count), 1.15 * std::sqrt(fine_error / count))
           << RS::name(b) << ", radius " << radius;
         EXPECT_LT(off, 0.15 * g.relief_height) << RS::name(b) << ", radius " << radius;
+        // its tangent planes, which the extraction reads its first heights from
+        // on that sampling, are nearer the search's heights than the fine
+        // solve's are (measured 0.15 to 1.8% of the relief height, 7 to 41% of
+        // the departure above)
+        EXPECT_LT(plane_off, 0.03 * g.relief_height) << RS::name(b) << ", radius " << radius;
+        EXPECT_LT(plane_off, 0.5 * off) << RS::name(b) << ", radius " << radius;
       }
     });
 }

@@ -1311,6 +1311,26 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
   return h;
 }
 
+/// The height of every vertex over the tangent plane of the base at its own
+/// base point: the closest point on the base without the search, for the first
+/// base on eq. (1)'s coarse sampling (see reconstructed_base()). That base is a
+/// fit from seeds a few rings apart, which lets a base point drift along the
+/// surface by about an edge length from its vertex, so that the vertex's own
+/// base triangles often miss the closest point; the plane does not, and departs
+/// from the closest point by the base's curvature times the square of the
+/// drift: 0.15 to 1.8% of the relief's height on 10,000-vertex planes, spheres
+/// and saddles sampled with balls of 1 and 2 rings (coarser than the
+/// extraction samples them), under half of that base's own departure from the
+/// fine solve's. At a million vertices the search, with its two trees over two
+/// million triangles, took 1.7 s.
+inline std::vector<double> tangent_plane_heights(const Mesh_arrays& m, const std::vector<Vec3>& base)
+{
+  const std::vector<Vec3> normals = vertex_normals(m, base);
+  std::vector<double> h(m.number_of_vertices(), 0.);
+  for_each_index(h.size(), [&](std::size_t i) { h[i] = (m.points[i] - base[i]).dot(normals[i]); });
+  return h;
+}
+
 enum Orientation_choice { AUTOMATIC_ORIENTATION = 0, RAISED_ORIENTATION = 1, LOWERED_ORIENTATION = -1 };
 
 struct Segmentation_output

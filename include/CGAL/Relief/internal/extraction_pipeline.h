@@ -548,7 +548,10 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     return out;
 
   say("computing heights");
-  out.heights = heights_core(m, out.base);
+  // a first base fitted from the coarse sampling's seeds only has to set the
+  // relief apart: its tangent planes do that as well as the search
+  const bool plane_heights = sampling != nullptr;
+  out.heights = plane_heights ? tangent_plane_heights(m, out.base) : heights_core(m, out.base);
   out.times.compute_heights = clock.lap();
   say("segmenting");
   out.segmentation = segment_core(out.heights, active, opt.orientation, opt.height_threshold);
@@ -572,7 +575,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     }
     if(out.segmentation.number_of_relief == 0)
     {
-      if(&m != &input)
+      if(&m != &input || plane_heights)
         out.heights = heights_core(input, out.base);
       out.components.assign(n, 0);
       add_warnings(input, out);
@@ -748,7 +751,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   }
   if(out.status.success)
   {
-    if(out.refinement_rounds == 0 && &m != &input)
+    if(out.refinement_rounds == 0 && (&m != &input || plane_heights))
       out.heights = heights_core(input, out.base);
     if(!out.segmentation.user_threshold)
       keep_significant_relief(input, out.heights, out.segmentation);
