@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 # Copyright (c) 2026 CGAL Relief contributors.
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Turns the JSON output of bench_extraction into the Markdown table of
-reference_timings.md and a log-log plot of time against vertex count.
+"""Turns the JSON outputs of bench_extraction into the Markdown table of
+reference_timings.md and a log-log plot of time against vertex count. Where a
+benchmark was repeated, its median is taken.
 
-    timings_table.py TIMINGS.json PLOT.png [PEAK_KB]
+    timings_table.py PLOT.png PEAK_KB TIMINGS.json [TIMINGS.json ...]
 """
 import json
 import sys
@@ -19,12 +20,20 @@ REFERENCES = [("LaplacianLDLT", "LDLT of L"), ("FairKnownRegion", "PMP::fair, kn
 
 
 def main():
-    data = json.load(open(sys.argv[1]))
     runs = {}
-    for b in data["benchmarks"]:
-        name, side = b["name"].split("/")[0][3:], int(b["name"].split("/")[1])
-        seconds = b["real_time"] * {"s": 1., "ms": 1e-3, "us": 1e-6, "ns": 1e-9}[b["time_unit"]]
-        runs.setdefault(side, {})[name] = (seconds, b)
+    medians = set()
+    for path in sys.argv[3:]:
+        for b in json.load(open(path))["benchmarks"]:
+            median = b.get("run_type") == "aggregate"
+            if median and b.get("aggregate_name") != "median":
+                continue
+            name, side = b["name"].split("/")[0][3:], int(b["name"].split("/")[1])
+            if (side, name) in medians:
+                continue
+            if median:
+                medians.add((side, name))
+            seconds = b["real_time"] * {"s": 1., "ms": 1e-3, "us": 1e-6, "ns": 1e-9}[b["time_unit"]]
+            runs.setdefault(side, {})[name] = (seconds, b)
     sides = sorted(runs)
     print("| vertices | extraction | smooth normals | base | heights | refine | LDLT of L | fair, known region "
           "| smooth_shape step | extraction / LDLT | extraction / fair | IoU | base error |")
@@ -42,8 +51,7 @@ def main():
         a, b = (runs[s]["Extraction"][0] for s in sides[-2:])
         print("\nGrowth of the extraction from %s to %s vertices: %.2fx" %
               tuple(["{:,}".format(int(runs[s]["Extraction"][1]["vertices"])) for s in sides[-2:]] + [b / a]))
-    if len(sys.argv) > 3:
-        print("\nPeak resident memory of the extraction run at the largest size: %.0f MB" % (int(sys.argv[3]) / 1024.))
+    print("\nPeak resident memory of the extraction run at the largest size: %.0f MB" % (int(sys.argv[2]) / 1024.))
 
     plt.figure(figsize=(6.4, 4.2))
     for key, label in [("Extraction", "extraction (whole pipeline)")] + REFERENCES:
@@ -55,7 +63,7 @@ def main():
     plt.grid(True, which="both", alpha=0.3)
     plt.legend()
     plt.tight_layout()
-    plt.savefig(sys.argv[2], dpi=110)
+    plt.savefig(sys.argv[1], dpi=110)
 
 
 if __name__ == "__main__":
