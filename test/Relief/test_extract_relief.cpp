@@ -155,6 +155,26 @@ TEST(ExtractRelief, FinerThanTheSuitesOnTheCoarseSampling)
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_GE(RS::label_iou(r.is_relief, g.label), 0.97);
   EXPECT_LE(RS::base_rms_error(g.base, r.base_points, g.label), 0.03 * g.relief_height);
+
+  // Without refinement the result is the first base, whose segmentation read the
+  // heights over its tangent planes on this sampling; the heights returned are
+  // still those of the closest-point search.
+  const auto first = CGAL::Relief::extract_relief(g.mesh, RP::refinement_iterations(0));
+  ASSERT_TRUE(first.success) << first.message;
+  ASSERT_EQ(first.base_points.size(), ctx.arrays.number_of_vertices());
+  std::vector<I::Vec3> base;
+  for(const auto& p : first.base_points)
+    base.emplace_back(p.x(), p.y(), p.z());
+  const std::vector<double> searched = I::heights_core(ctx.arrays, base);
+  const std::vector<double> over_planes = I::tangent_plane_heights(ctx.arrays, base);
+  double planes_off = 0., returned_off = 0.;
+  for(std::size_t v = 0; v < searched.size(); ++v)
+  {
+    planes_off = std::max(planes_off, std::abs(over_planes[v] - searched[v]));
+    returned_off = std::max(returned_off, std::abs(first.heights[v] - searched[v]));
+  }
+  ASSERT_GT(planes_off, 0.) << "the two kinds of heights must differ for this check to tell them apart";
+  EXPECT_EQ(returned_off, 0.);
 }
 
 TEST(ExtractRelief, PaperChainAloneIsWorseThanTheRefinedOne)
