@@ -106,10 +106,12 @@ struct Extraction_result : Segmentation_result
 /// removed (`detail_scale`), the refill smooths the background instead of pinning it, and
 /// fills the offset from a sphere or quadratic height function fitted to the background
 /// around each part of the region, so that a curved base does not sink under it.
-/// On a mesh more than three times finer than 200 mean edge lengths along its
-/// bounding-box diagonal, the first base, which only has to set the relief apart, is
-/// reconstructed on the coarse sampling that `smooth_normals()` uses there (0.35 s
-/// instead of 11.6 s at a million vertices); the refill works on the mesh itself.
+/// On a mesh finer than 300 mean edge lengths along its bounding-box diagonal, the
+/// first base, which only has to set the relief apart, is reconstructed on the coarse
+/// sampling that `smooth_normals()` uses there (0.27 s instead of 11.6 s at a million
+/// vertices), and its heights are read from its tangent planes instead of searched
+/// (0.035 s instead of 1.7 s); the refill works on the mesh itself and searches the
+/// heights it returns.
 ///
 /// On a surface without boundary anchored on its background patch, where no relief stands out at the
 /// default `smoothing_scale`, the extraction is run again at lower scales (half an octave

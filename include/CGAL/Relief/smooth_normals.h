@@ -32,10 +32,12 @@ struct Normal_smoothing_result : Stage_result
 /// the other normals are the smoothest field that agrees with the reliable ones
 /// (eq. (3)). The weights are derived from the mesh resolution so that the
 /// result does not depend on the number of vertices or on the length unit:
-/// shapes narrower than `smoothing_scale` count as relief. On a mesh more than
-/// three times finer than 200 mean edge lengths along the bounding-box diagonal
-/// (and than a hundredth of `smoothing_scale`), eq. (1) is solved on a coarser
-/// sampling of the mesh that is no coarser than that, and the smoothed normals
+/// shapes narrower than `smoothing_scale` count as relief. On a mesh finer than
+/// 300 mean edge lengths along the bounding-box diagonal (one and a half edge
+/// lengths per two hundredth of the diagonal, or per hundredth of
+/// `smoothing_scale` if that is smaller), eq. (1) is solved on a coarser
+/// sampling of the mesh whose seeds stay within two such spacings, as the
+/// vertices of the meshes the defaults were set on do, and the smoothed normals
 /// are interpolated back: its factor of a million vertices took 1.6 GB. Eq. (3)
 /// is then solved on the same sampling, the unreliable vertices taking the
 /// normals fitted to their seeds' (the reliable ones keep theirs).
