@@ -18,11 +18,11 @@ trap 'rm -rf "$tmp"' EXIT
 # load moves a single run by a third: their table gives the median of five runs
 # in random order. The larger sizes run once.
 bench="$build/benchmark/Relief/bench_extraction"
-which='BM_(Extraction|LaplacianLDLT|FairKnownRegion|SmoothShapeStep)'
-"$bench" --benchmark_filter="^$which/(122|245)/" --benchmark_repetitions=5 \
+timed='BM_(Extraction|LaplacianLDLT|FairKnownRegion|SmoothShapeStep)'
+"$bench" --benchmark_filter="^$timed/(122|245)/" --benchmark_repetitions=5 \
   --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
   --benchmark_out="$tmp/small.json" --benchmark_out_format=json
-"$bench" --benchmark_filter="^$which/(500|1000)/" --benchmark_out="$tmp/large.json" --benchmark_out_format=json
+"$bench" --benchmark_filter="^$timed/(500|1000)/" --benchmark_out="$tmp/large.json" --benchmark_out_format=json
 # peak memory of the extraction alone at the largest size (mesh generation included)
 /usr/bin/time -v "$bench" --benchmark_filter='Extraction/1000/' \
   2>"$tmp/time.txt" >/dev/null

@@ -552,6 +552,8 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // relief apart: its tangent planes do that as well as the search
   const bool plane_heights = sampling != nullptr;
   out.heights = plane_heights ? tangent_plane_heights(m, out.base) : heights_core(m, out.base);
+  // a result that keeps the first base gets the search's heights of the input
+  const bool search_first_heights_again = &m != &input || plane_heights;
   out.times.compute_heights = clock.lap();
   say("segmenting");
   out.segmentation = segment_core(out.heights, active, opt.orientation, opt.height_threshold);
@@ -575,7 +577,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     }
     if(out.segmentation.number_of_relief == 0)
     {
-      if(&m != &input || plane_heights)
+      if(search_first_heights_again)
         out.heights = heights_core(input, out.base);
       out.components.assign(n, 0);
       add_warnings(input, out);
@@ -751,7 +753,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   }
   if(out.status.success)
   {
-    if(out.refinement_rounds == 0 && (&m != &input || plane_heights))
+    if(out.refinement_rounds == 0 && search_first_heights_again)
       out.heights = heights_core(input, out.base);
     if(!out.segmentation.user_threshold)
       keep_significant_relief(input, out.heights, out.segmentation);
