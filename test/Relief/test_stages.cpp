@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 namespace RS = Relief_synthetic;
 namespace RP = CGAL::Relief::parameters;
@@ -188,6 +189,17 @@ TEST(SmoothNormals, CoarseSamplingCarriesTheLowPass)
       for(std::size_t v = 0; v < m.number_of_vertices(); ++v)
         ASSERT_NE(sampling.aggregate[v], I::Coarse_sampling::none);
       EXPECT_LT(sampling.seed.size(), m.number_of_vertices() / (2 * radius * radius + 1));
+      // a seed's ring: the other aggregates across a fine edge, each once, in order
+      std::vector<std::set<std::size_t> > across(sampling.seed.size());
+      for(std::size_t v = 0; v < m.number_of_vertices(); ++v)
+        for(std::size_t k = m.ring_begin[v]; k < m.ring_begin[v + 1]; ++k)
+          if(sampling.aggregate[m.ring[k]] != sampling.aggregate[v])
+            across[sampling.aggregate[v]].insert(sampling.aggregate[m.ring[k]]);
+      for(std::size_t s = 0; s < sampling.seed.size(); ++s)
+        ASSERT_EQ(std::vector<std::size_t>(sampling.mesh.ring.begin() + std::ptrdiff_t(sampling.mesh.ring_begin[s]),
+                                           sampling.mesh.ring.begin() + std::ptrdiff_t(sampling.mesh.ring_begin[s + 1])),
+                  std::vector<std::size_t>(across[s].begin(), across[s].end()))
+          << "seed " << s;
       ASSERT_TRUE(I::coarse_smoothed_surface_normals(m, scale, radius, solver, coarse).success);
       // mean angles in degrees: coarse to exact, and either to the true base normal
       double mean = 0., exact_off = 0., coarse_off = 0.;

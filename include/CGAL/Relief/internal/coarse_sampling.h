@@ -113,25 +113,43 @@ inline Coarse_sampling coarse_sampling(const Mesh_arrays& m, int radius)
     coarse.points[s] = m.points[c.seed[s]];
     coarse.on_border[s] = m.on_border[c.seed[s]];
   }
-  std::vector<std::pair<std::size_t, std::size_t> > joined;
+  // The seeds' rings, each sorted: the fine vertices listed by aggregate, then
+  // the aggregates across their edges, each once (a stamp), not a sort of every
+  // fine edge's pair (two thirds of the sampling's time at 60K vertices).
+  std::vector<std::size_t> member_begin(nc + 1, 0), members;
   for(std::size_t v = 0; v < n; ++v)
-    for(std::size_t k = m.ring_begin[v]; k < m.ring_begin[v + 1]; ++k)
-    {
-      const std::size_t a = c.aggregate[v], b = c.aggregate[m.ring[k]];
-      if(a != b)
-        joined.emplace_back(a, b); // both directions: the ring of v lists w and that of w lists v
-    }
-  std::sort(joined.begin(), joined.end());
-  joined.erase(std::unique(joined.begin(), joined.end()), joined.end());
-  coarse.ring_begin.assign(nc + 1, 0);
-  coarse.ring.reserve(joined.size());
-  for(const auto& j : joined)
-  {
-    coarse.ring.push_back(j.second);
-    ++coarse.ring_begin[j.first + 1];
-  }
+    if(c.aggregate[v] != none)
+      ++member_begin[c.aggregate[v] + 1];
   for(std::size_t s = 0; s < nc; ++s)
-    coarse.ring_begin[s + 1] += coarse.ring_begin[s];
+    member_begin[s + 1] += member_begin[s];
+  members.resize(member_begin[nc]);
+  {
+    std::vector<std::size_t> next(member_begin.begin(), member_begin.end() - 1);
+    for(std::size_t v = 0; v < n; ++v)
+      if(c.aggregate[v] != none)
+        members[next[c.aggregate[v]]++] = v;
+  }
+  std::vector<std::size_t> stamp(nc, none);
+  coarse.ring_begin.assign(nc + 1, 0);
+  for(std::size_t a = 0; a < nc; ++a)
+  {
+    const std::size_t first = coarse.ring.size();
+    for(std::size_t q = member_begin[a]; q < member_begin[a + 1]; ++q)
+    {
+      const std::size_t v = members[q];
+      for(std::size_t k = m.ring_begin[v]; k < m.ring_begin[v + 1]; ++k)
+      {
+        const std::size_t b = c.aggregate[m.ring[k]];
+        if(b != a && stamp[b] != a)
+        {
+          stamp[b] = a;
+          coarse.ring.push_back(b);
+        }
+      }
+    }
+    std::sort(coarse.ring.begin() + std::ptrdiff_t(first), coarse.ring.end());
+    coarse.ring_begin[a + 1] = coarse.ring.size();
+  }
   coarse.mean_edge_length = mean_ring_edge_length(coarse);
 
   // a fine face across three aggregates gives one coarse face, oriented as it is
@@ -204,10 +222,12 @@ void fit_in_tangent_planes(const Mesh_arrays& m, const Coarse_sampling& c, const
 
 /// Unit normals at the fine vertices from unit normals at the seeds (see
 /// fit_in_tangent_planes(), in the plane of the seed's normal); where no seed
-/// has a normal, `fallback`.
+/// has a normal, `fallback`. The vertices set in `keep`, when given, take
+/// `fallback` without a fit (eq. (3) fits its unreliable vertices only).
 inline std::vector<Vec3> interpolated_normals(const Mesh_arrays& m, const Coarse_sampling& c,
                                               const std::vector<Vec3>& coarse_normals,
-                                              const std::vector<Vec3>& fallback)
+                                              const std::vector<Vec3>& fallback,
+                                              const std::vector<char>* keep = nullptr)
 {
   std::vector<char> has_normal(coarse_normals.size());
   for(std::size_t s = 0; s < coarse_normals.size(); ++s)
@@ -216,6 +236,8 @@ inline std::vector<Vec3> interpolated_normals(const Mesh_arrays& m, const Coarse
   fit_in_tangent_planes(
     m, c, coarse_normals, has_normal,
     [&](std::size_t v) {
+      if(keep != nullptr && (*keep)[v])
+        return Vec3(Vec3::Zero()); // no plane: no fit
       const std::size_t a = c.aggregate[v];
       return has_normal[a] ? coarse_normals[a] : fallback[v];
     },

@@ -369,11 +369,7 @@ Solve_status coarse_filled_normals(const Mesh_arrays& m, const Coarse_sampling& 
     const Vec3 v = N.row(Eigen::Index(s)).transpose();
     coarse_normals[s] = v.norm() > 1e-12 ? Vec3(v.normalized()) : Vec3(Vec3::Zero());
   }
-  const std::vector<Vec3> interpolated = interpolated_normals(m, c, coarse_normals, normals);
-  filled = normals;
-  for(std::size_t i = 0; i < filled.size(); ++i)
-    if(!reliable[i])
-      filled[i] = interpolated[i];
+  filled = interpolated_normals(m, c, coarse_normals, normals, &reliable);
   return status;
 }
 
