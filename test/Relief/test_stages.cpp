@@ -740,6 +740,16 @@ TEST(Stages, RejectDegenerateGeometry)
   r = CGAL::Relief::smooth_normals(flat, flat_normals);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.message.find("zero area"), std::string::npos) << r.message;
+
+  // finite coordinates whose squared areas overflow: refused, not answered without normals
+  Mesh huge;
+  const V u = huge.add_vertex(RS::Point(0, 0, 0)), v = huge.add_vertex(RS::Point(1e80, 0, 0)),
+          w = huge.add_vertex(RS::Point(0, 1e80, 0));
+  huge.add_face(u, v, w);
+  auto huge_normals = huge.add_property_map<V, RS::Vector>("v:n").first;
+  r = CGAL::Relief::smooth_normals(huge, huge_normals);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("too large"), std::string::npos) << r.message;
 }
 
 namespace {

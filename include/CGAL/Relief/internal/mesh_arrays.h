@@ -207,13 +207,17 @@ Mesh_arrays make_mesh_arrays(const Graph& g, VertexPointMap vpm, const Vertex_nu
   build_rings(m);
   if(!m.faces.empty() && !(m.mean_edge_length > 0.))
     throw std::invalid_argument("all vertices of the faces coincide");
+  // Normals and areas are squared again (the fourth power of the size): at
+  // coordinates of about 1e77 that overflows, and every normal would be lost.
   bool has_area = false;
   for(const auto& t : m.faces)
-    if((m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).squaredNorm() > 0.)
-    {
-      has_area = true;
-      break;
-    }
+  {
+    const double squared = (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).squaredNorm();
+    if(!std::isfinite(squared))
+      throw std::invalid_argument("the coordinates are too large for double precision: a face's squared area "
+                                  "overflows (scale the mesh down)");
+    has_area = has_area || squared > 0.;
+  }
   if(!m.faces.empty() && !has_area)
     throw std::invalid_argument("every face has zero area");
   return m;
