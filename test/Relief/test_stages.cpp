@@ -750,6 +750,19 @@ TEST(Stages, RejectDegenerateGeometry)
   r = CGAL::Relief::smooth_normals(huge, huge_normals);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.message.find("too large"), std::string::npos) << r.message;
+  Mesh tiny;
+  const V x = tiny.add_vertex(RS::Point(0, 0, 0)), y = tiny.add_vertex(RS::Point(1e-90, 0, 0)),
+          z = tiny.add_vertex(RS::Point(0, 1e-90, 0));
+  tiny.add_face(x, y, z);
+  auto tiny_normals = tiny.add_property_map<V, RS::Vector>("v:n").first;
+  r = CGAL::Relief::smooth_normals(tiny, tiny_normals);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("too small"), std::string::npos) << r.message;
+  for(auto vertex : tiny.vertices()) // the squared edge lengths vanish too
+    tiny.point(vertex) = RS::Point(1e-80 * tiny.point(vertex).x(), 1e-80 * tiny.point(vertex).y(), 0.);
+  r = CGAL::Relief::smooth_normals(tiny, tiny_normals);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("edge length vanishes"), std::string::npos) << r.message;
 }
 
 namespace {

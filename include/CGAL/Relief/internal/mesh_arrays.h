@@ -206,20 +206,32 @@ Mesh_arrays make_mesh_arrays(const Graph& g, VertexPointMap vpm, const Vertex_nu
     }
   build_rings(m);
   if(!m.faces.empty() && !(m.mean_edge_length > 0.))
-    throw std::invalid_argument("all vertices of the faces coincide");
+  {
+    const bool distinct = std::any_of(m.faces.begin(), m.faces.end(), [&](const std::array<std::size_t, 3>& t) {
+      return m.points[t[0]] != m.points[t[1]] || m.points[t[0]] != m.points[t[2]];
+    });
+    throw std::invalid_argument(distinct ? "the coordinates are too small for double precision: every squared "
+                                           "edge length vanishes (scale the mesh up)"
+                                         : "all vertices of the faces coincide");
+  }
   // Normals and areas are squared again (the fourth power of the size): at
-  // coordinates of about 1e77 that overflows, and every normal would be lost.
-  bool has_area = false;
+  // coordinates of about 1e77 that overflows, below about 1e-75 it vanishes,
+  // and every normal would be lost.
+  bool has_area = false, has_cross_product = false;
   for(const auto& t : m.faces)
   {
-    const double squared = (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).squaredNorm();
+    const Vec3 cross = (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]);
+    const double squared = cross.squaredNorm();
     if(!std::isfinite(squared))
       throw std::invalid_argument("the coordinates are too large for double precision: a face's squared area "
                                   "overflows (scale the mesh down)");
     has_area = has_area || squared > 0.;
+    has_cross_product = has_cross_product || cross != Vec3::Zero();
   }
   if(!m.faces.empty() && !has_area)
-    throw std::invalid_argument("every face has zero area");
+    throw std::invalid_argument(has_cross_product ? "the coordinates are too small for double precision: every "
+                                                    "face's squared area vanishes (scale the mesh up)"
+                                                  : "every face has zero area");
   return m;
 }
 
