@@ -226,6 +226,8 @@ TEST(ExtractRelief, InvariantToSimilarityTransforms)
     {"x1000", CGAL::Aff_transformation_3<RS::Kernel>(CGAL::SCALING, 1000.)},
     {"x0.001", CGAL::Aff_transformation_3<RS::Kernel>(CGAL::SCALING, 0.001)},
     {"translate", CGAL::Aff_transformation_3<RS::Kernel>(CGAL::TRANSLATION, RS::Vector(1e3, -250., 42.))},
+    // a scan in the frame of its site: 1e9 of its sizes away from the origin
+    {"far", CGAL::Aff_transformation_3<RS::Kernel>(CGAL::TRANSLATION, RS::Vector(3e9, -2e9, 1e9))},
     {"rotate", CGAL::Aff_transformation_3<RS::Kernel>(std::cos(angle), 0., std::sin(angle), 0., 1., 0.,
                                                       -std::sin(angle), 0., std::cos(angle))}};
   for(const auto& t : transforms)
@@ -246,6 +248,12 @@ TEST(ExtractRelief, InvariantToSimilarityTransforms)
     EXPECT_LE(differ, r.is_relief.size() / 1000) << t.first;
     EXPECT_LE(height_error, 1e-3 * g.relief_height) << t.first;
     EXPECT_EQ(r.orientation, ref.orientation) << t.first;
+    // the base comes back in the mesh's own frame
+    double base_error = 0.;
+    for(std::size_t i = 0; i < r.base_points.size(); ++i)
+      base_error = std::max(base_error, std::sqrt(CGAL::squared_distance(t.second.inverse().transform(r.base_points[i]),
+                                                                         ref.base_points[i])));
+    EXPECT_LE(base_error, 1e-3 * g.relief_height) << t.first;
   }
 }
 

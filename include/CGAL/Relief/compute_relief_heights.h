@@ -41,7 +41,7 @@ Stage_result compute_relief_heights(const TriangleMesh& tmesh, BasePointMap base
                                     const NamedParameters& np = CGAL::parameters::default_values())
 {
   using FT = typename boost::property_traits<HeightMap>::value_type;
-  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np));
+  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np), true);
   if(!ctx.ok())
     return Stage_result{false, ctx.error};
   const std::size_t n = ctx.number.size();
@@ -52,6 +52,7 @@ Stage_result compute_relief_heights(const TriangleMesh& tmesh, BasePointMap base
     base[i] = internal::Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     if(!base[i].allFinite())
       return Stage_result{false, "the base position of vertex " + std::to_string(i) + " is not finite"};
+    base[i] -= ctx.origin;
   }
   const std::vector<double> h = internal::heights_core(ctx.arrays, base);
   internal::write_map(ctx.number, heights, h, [](double x) { return FT(x); });

@@ -176,7 +176,7 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
   using Point = typename GetGeomTraits<TriangleMesh>::type::Point_3;
 
   Result result;
-  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np));
+  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np), true);
   if(!ctx.ok())
   {
     result.success = false;
@@ -234,7 +234,7 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
   result.is_relief.assign(out.segmentation.relief.begin(), out.segmentation.relief.end());
   result.base_points.reserve(out.base.size());
   for(const internal::Vec3& p : out.base)
-    result.base_points.emplace_back(p.x(), p.y(), p.z());
+    result.base_points.push_back(ctx.template in_mesh_frame<Point>(p));
   result.detail_scale = out.detail_scale;
   result.smoothing_scale = out.smoothing_scale;
   result.anchored_on_background_patch = out.anchored_on_reliable;
@@ -246,8 +246,8 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
     rc.number_of_vertices = c.vertices;
     rc.area = c.area;
     rc.max_height = c.max_height;
-    rc.bbox_min = Point(c.lo.x(), c.lo.y(), c.lo.z());
-    rc.bbox_max = Point(c.hi.x(), c.hi.y(), c.hi.z());
+    rc.bbox_min = ctx.template in_mesh_frame<Point>(c.lo);
+    rc.bbox_max = ctx.template in_mesh_frame<Point>(c.hi);
     rc.touches_boundary = c.touches_boundary;
     result.components.push_back(rc);
   }

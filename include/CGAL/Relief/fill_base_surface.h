@@ -53,7 +53,7 @@ Stage_result fill_base_surface(const TriangleMesh& tmesh, RegionMap region, Base
                                const NamedParameters& np = CGAL::parameters::default_values())
 {
   using Point = typename boost::property_traits<BasePointMap>::value_type;
-  internal::Mesh_context<TriangleMesh> ctx(tmesh, base_points);
+  internal::Mesh_context<TriangleMesh> ctx(tmesh, base_points, true);
   if(!ctx.ok())
     return Stage_result{false, ctx.error};
   const std::size_t n = ctx.number.size();
@@ -67,7 +67,7 @@ Stage_result fill_base_surface(const TriangleMesh& tmesh, RegionMap region, Base
     return Stage_result{false, s.reason};
   for(std::size_t i = 0; i < n; ++i)
     if(inside[i])
-      put(base_points, ctx.number[i], Point(base[i].x(), base[i].y(), base[i].z()));
+      put(base_points, ctx.number[i], ctx.template in_mesh_frame<Point>(base[i]));
   return Stage_result{};
 }
 

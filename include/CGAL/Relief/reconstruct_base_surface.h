@@ -55,7 +55,7 @@ Stage_result reconstruct_base_surface(const TriangleMesh& tmesh, VertexNormalMap
   using Point = typename boost::property_traits<BasePointMap>::value_type;
 
   Stage_result result;
-  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np));
+  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np), true);
   if(!ctx.ok())
     return Stage_result{false, ctx.error};
   const std::size_t n = ctx.number.size();
@@ -78,7 +78,7 @@ Stage_result reconstruct_base_surface(const TriangleMesh& tmesh, VertexNormalMap
   if(!s.success)
     return Stage_result{false, s.reason};
   internal::write_map(ctx.number, base_points, base,
-                      [](const internal::Vec3& p) { return Point(p.x(), p.y(), p.z()); });
+                      [&ctx](const internal::Vec3& p) { return ctx.template in_mesh_frame<Point>(p); });
   return result;
 }
 

@@ -27,13 +27,20 @@ struct Mesh_context
   Vertex_numbering<TriangleMesh> number;
   Mesh_arrays arrays;
   std::string error; // empty when the mesh could be read
+  // what was subtracted from the positions (see move_near_origin()): the
+  // positions a function returns get it back, those it is given lose it
+  Vec3 origin = Vec3::Zero();
 
+  /// With `near_origin`, the arrays are moved near the origin when the mesh is
+  /// far from it (see move_near_origin()).
   template <typename VertexPointMap>
-  Mesh_context(const TriangleMesh& tm, VertexPointMap vpm) : number(tm)
+  Mesh_context(const TriangleMesh& tm, VertexPointMap vpm, bool near_origin = false) : number(tm)
   {
     try
     {
       arrays = make_mesh_arrays(tm, vpm, number);
+      if(near_origin)
+        origin = move_near_origin(arrays);
     }
     catch(const std::invalid_argument& e)
     {
@@ -41,6 +48,12 @@ struct Mesh_context
     }
   }
   bool ok() const { return error.empty(); }
+  /// a position of the arrays in the mesh's frame
+  template <typename Point>
+  Point in_mesh_frame(const Vec3& p) const
+  {
+    return Point(p.x() + origin.x(), p.y() + origin.y(), p.z() + origin.z());
+  }
 };
 
 template <typename NamedParameters>

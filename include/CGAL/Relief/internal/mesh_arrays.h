@@ -235,6 +235,34 @@ Mesh_arrays make_mesh_arrays(const Graph& g, VertexPointMap vpm, const Vertex_nu
   return m;
 }
 
+/// Moves the arrays by minus the centre of the bounding box of the vertices on
+/// faces, and returns that centre, when the mesh lies farther from the origin
+/// than its own size; else returns zero and moves nothing, so that the results
+/// of a mesh near the origin keep their bits. The systems solve for positions,
+/// whose rounding grows with their magnitude, while the geometry only depends
+/// on differences: a dome of 900 vertices 3e8 of its diagonals from the origin
+/// lost 3 of its 276 relief vertices, and its heights were off by 0.14% of the
+/// relief height at 1e8. Near the centre, the difference of two coordinates of
+/// the same sign within a factor of two of each other is exact.
+inline Vec3 move_near_origin(Mesh_arrays& m)
+{
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for(std::size_t i = 0; i < m.number_of_vertices(); ++i)
+    if(m.valence(i) > 0)
+    {
+      lo = lo.cwiseMin(m.points[i]);
+      hi = hi.cwiseMax(m.points[i]);
+    }
+  if(!(lo.x() <= hi.x()))
+    return Vec3::Zero();
+  const Vec3 centre = 0.5 * lo + 0.5 * hi;
+  if(!(centre.norm() > (hi - lo).norm()))
+    return Vec3::Zero();
+  for(Vec3& p : m.points)
+    p -= centre;
+  return centre;
+}
+
 /// Grows (or, with `grow == false`, shrinks) a vertex set by `rings` 1-rings.
 /// Ring by ring from the front only: the extraction grows sets by a dozen rings
 /// on meshes of a million vertices, where a pass over every vertex per ring
