@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -724,45 +725,24 @@ TEST(Stages, RejectNonTriangleFaces)
 
 TEST(Stages, RejectDegenerateGeometry)
 {
-  Mesh m;
-  const V a = m.add_vertex(RS::Point(1, 1, 1)), b = m.add_vertex(RS::Point(1, 1, 1)), c = m.add_vertex(RS::Point(1, 1, 1));
-  m.add_face(a, b, c);
-  auto normals = m.add_property_map<V, RS::Vector>("v:n").first;
-  auto r = CGAL::Relief::smooth_normals(m, normals);
-  EXPECT_FALSE(r.success);
-  EXPECT_NE(r.message.find("coincide"), std::string::npos) << r.message;
-
-  Mesh flat; // collinear: edges but no area
-  const V p = flat.add_vertex(RS::Point(0, 0, 0)), q = flat.add_vertex(RS::Point(1, 0, 0)),
-          s = flat.add_vertex(RS::Point(2, 0, 0));
-  flat.add_face(p, q, s);
-  auto flat_normals = flat.add_property_map<V, RS::Vector>("v:n").first;
-  r = CGAL::Relief::smooth_normals(flat, flat_normals);
-  EXPECT_FALSE(r.success);
-  EXPECT_NE(r.message.find("zero area"), std::string::npos) << r.message;
-
-  // finite coordinates whose squared areas overflow: refused, not answered without normals
-  Mesh huge;
-  const V u = huge.add_vertex(RS::Point(0, 0, 0)), v = huge.add_vertex(RS::Point(1e80, 0, 0)),
-          w = huge.add_vertex(RS::Point(0, 1e80, 0));
-  huge.add_face(u, v, w);
-  auto huge_normals = huge.add_property_map<V, RS::Vector>("v:n").first;
-  r = CGAL::Relief::smooth_normals(huge, huge_normals);
-  EXPECT_FALSE(r.success);
-  EXPECT_NE(r.message.find("too large"), std::string::npos) << r.message;
-  Mesh tiny;
-  const V x = tiny.add_vertex(RS::Point(0, 0, 0)), y = tiny.add_vertex(RS::Point(1e-90, 0, 0)),
-          z = tiny.add_vertex(RS::Point(0, 1e-90, 0));
-  tiny.add_face(x, y, z);
-  auto tiny_normals = tiny.add_property_map<V, RS::Vector>("v:n").first;
-  r = CGAL::Relief::smooth_normals(tiny, tiny_normals);
-  EXPECT_FALSE(r.success);
-  EXPECT_NE(r.message.find("too small"), std::string::npos) << r.message;
-  for(auto vertex : tiny.vertices()) // the squared edge lengths vanish too
-    tiny.point(vertex) = RS::Point(1e-80 * tiny.point(vertex).x(), 1e-80 * tiny.point(vertex).y(), 0.);
-  r = CGAL::Relief::smooth_normals(tiny, tiny_normals);
-  EXPECT_FALSE(r.success);
-  EXPECT_NE(r.message.find("edge length vanishes"), std::string::npos) << r.message;
+  // one triangle each, and the reason its refusal must give
+  const std::vector<std::pair<std::array<RS::Point, 3>, std::string> > cases = {
+    {{RS::Point(1, 1, 1), RS::Point(1, 1, 1), RS::Point(1, 1, 1)}, "coincide"},
+    {{RS::Point(0, 0, 0), RS::Point(1, 0, 0), RS::Point(2, 0, 0)}, "zero area"}, // collinear: edges, no area
+    // finite coordinates whose squares overflow or vanish in double precision
+    {{RS::Point(0, 0, 0), RS::Point(1e80, 0, 0), RS::Point(0, 1e80, 0)}, "too large"},
+    {{RS::Point(0, 0, 0), RS::Point(1e-90, 0, 0), RS::Point(0, 1e-90, 0)}, "squared area vanishes"},
+    {{RS::Point(0, 0, 0), RS::Point(1e-170, 0, 0), RS::Point(0, 1e-170, 0)}, "edge length vanishes"},
+  };
+  for(const auto& c : cases)
+  {
+    Mesh m;
+    m.add_face(m.add_vertex(c.first[0]), m.add_vertex(c.first[1]), m.add_vertex(c.first[2]));
+    auto normals = m.add_property_map<V, RS::Vector>("v:n").first;
+    const auto r = CGAL::Relief::smooth_normals(m, normals);
+    EXPECT_FALSE(r.success) << c.second;
+    EXPECT_NE(r.message.find(c.second), std::string::npos) << r.message;
+  }
 }
 
 namespace {
