@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace RS = Relief_synthetic;
 namespace RP = CGAL::Relief::parameters;
@@ -219,6 +220,45 @@ TEST(Editing, EditorAcceptsASequenceOfMovesAndResets)
   EXPECT_EQ(editor.current_position(l.e.handle), before);
   editor.reset();
   EXPECT_LT(std::sqrt(CGAL::squared_distance(editor.current_position(l.e.handle), start)), 1e-9);
+}
+
+TEST(Editing, FarFromTheOriginAsAtIt)
+{
+  // the same edit of the same relief, in place and 1e9 of its sizes away (a scan
+  // in the frame of its site): the editor moves the mesh near the origin itself
+  const Labelled l(RS::Base::sphere, RS::Shape::disc);
+  const RS::Vector far(3e9, -2e9, 1e9);
+  Mesh moved = l.mesh;
+  auto moved_base = moved.property_map<V, RS::Point>("v:base").first;
+  auto moved_relief = moved.property_map<V, bool>("v:relief").first;
+  for(auto v : moved.vertices())
+  {
+    moved.point(v) = moved.point(v) + far;
+    moved_base[v] = moved_base[v] + far;
+  }
+  CGAL::Relief::Relief_editor<Mesh> here(l.mesh, l.relief, RP::base_point_map(l.base));
+  CGAL::Relief::Relief_editor<Mesh> there(moved, moved_relief, RP::base_point_map(moved_base));
+  ASSERT_TRUE(here.is_valid() && there.is_valid()) << here.error() << there.error();
+  const RS::Point target = l.mesh.point(l.e.handle) + l.e.translation;
+  ASSERT_TRUE(here.translate(l.e.handle, target).success);
+  ASSERT_TRUE(there.translate(l.e.handle, target + far).success);
+  ASSERT_TRUE(here.rotate(l.e.handle, 0.4).success);
+  ASSERT_TRUE(there.rotate(l.e.handle, 0.4).success);
+  Mesh out_here, out_there;
+  const auto a = here.compose(out_here), b = there.compose(out_there);
+  ASSERT_TRUE(a.success && b.success) << a.message << b.message;
+  ASSERT_EQ(a.source, b.source);
+  double off = 0.;
+  for(auto v : out_here.vertices())
+    off = std::max(off, std::sqrt(CGAL::squared_distance(out_there.point(v) - far, out_here.point(v))));
+  // the rounding of putting the positions back there, not that of editing there
+  // (measured: 0.8 and, editing there, 3.2 times epsilon times the distance)
+  EXPECT_LT(off, 2. * std::numeric_limits<double>::epsilon() * std::sqrt(far.squared_length()));
+  const auto d = CGAL::Relief::measure_relief_distortion(moved, out_there, b.source, moved_relief,
+                                                         RP::base_point_map(moved_base));
+  ASSERT_TRUE(d.success) << d.message;
+  EXPECT_TRUE(d.valid());
+  EXPECT_LT(d.height_error, 0.005);
 }
 
 TEST(Editing, BadRequestsAreRefusedAndTheMeshIsKept)

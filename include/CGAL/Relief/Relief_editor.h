@@ -124,7 +124,7 @@ public:
       for(std::size_t i = 0; i < base.size(); ++i)
       {
         const auto p = get(map, m_number[i]);
-        base[i] = internal::Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+        base[i] = internal::Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())) - m_origin;
       }
     }
     else
@@ -157,7 +157,7 @@ public:
     std::vector<char> relief(r.is_relief.begin(), r.is_relief.end());
     std::vector<internal::Vec3> base;
     for(const auto& p : r.base_points)
-      base.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      base.push_back(internal::Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())) - m_origin);
     setup(relief, base, np);
   }
 
@@ -176,7 +176,8 @@ public:
     Edit_result r = check_vertex(handle, "handle");
     if(!r.success)
       return r;
-    const internal::Vec3 q(CGAL::to_double(target.x()), CGAL::to_double(target.y()), CGAL::to_double(target.z()));
+    const internal::Vec3 q =
+      internal::Vec3(CGAL::to_double(target.x()), CGAL::to_double(target.y()), CGAL::to_double(target.z())) - m_origin;
     if(!q.allFinite())
       return failure("the target is not a finite point");
     const internal::Surface_location to = m_base->locate(q);
@@ -235,7 +236,7 @@ public:
   {
     const std::size_t i = m_number(v);
     const internal::Vec3& p = m_patch.local[i] >= 0 ? m_patch.position[std::size_t(m_patch.local[i])] : m_arrays.points[i];
-    return Point(p.x(), p.y(), p.z());
+    return Point(p.x() + m_origin.x(), p.y() + m_origin.y(), p.z() + m_origin.z());
   }
 
   /// Puts the relief back where it was.
@@ -259,7 +260,7 @@ public:
     std::vector<Out_point> points;
     points.reserve(c.points.size());
     for(const internal::Vec3& p : c.points)
-      points.emplace_back(p.x(), p.y(), p.z());
+      points.emplace_back(p.x() + m_origin.x(), p.y() + m_origin.y(), p.z() + m_origin.z());
     std::vector<std::vector<std::size_t> > polygons;
     polygons.reserve(c.faces.size());
     for(const auto& f : c.faces)
@@ -287,6 +288,7 @@ private:
     try
     {
       m_arrays = internal::make_mesh_arrays(tmesh, internal::vertex_point_map(tmesh, np), m_number);
+      m_origin = internal::move_near_origin(m_arrays);
     }
     catch(const std::invalid_argument& e)
     {
@@ -384,6 +386,9 @@ private:
 
   internal::Vertex_numbering<TriangleMesh> m_number;
   internal::Mesh_arrays m_arrays;
+  // what the arrays were moved by (see internal::move_near_origin()): the
+  // positions given lose it, those returned get it back
+  internal::Vec3 m_origin = internal::Vec3::Zero();
   std::vector<char> m_relief;
   std::unique_ptr<internal::Base_locator> m_base;
   internal::Moving_patch m_patch;

@@ -89,7 +89,7 @@ Relief_distortion measure_relief_distortion(const TriangleMesh& before, const Tr
   using CGAL::parameters::is_default_parameter;
   using internal::Vec3;
   Relief_distortion r;
-  internal::Mesh_context<TriangleMesh> b(before, get_const_property_map(CGAL::vertex_point, before));
+  internal::Mesh_context<TriangleMesh> b(before, get_const_property_map(CGAL::vertex_point, before), true);
   internal::Mesh_context<TriangleMesh> a(after, get_const_property_map(CGAL::vertex_point, after));
   if(!b.ok() || !a.ok())
   {
@@ -97,6 +97,9 @@ Relief_distortion measure_relief_distortion(const TriangleMesh& before, const Tr
     r.message = !b.ok() ? "before: " + b.error : "after: " + a.error;
     return r;
   }
+  // both in the frame of the mesh before: a vertex that did not move keeps its bits
+  for(Vec3& p : a.arrays.points)
+    p -= b.origin;
   const std::size_t nb = b.number.size(), na = a.number.size();
   if(source.size() != na)
   {
@@ -122,7 +125,7 @@ Relief_distortion measure_relief_distortion(const TriangleMesh& before, const Tr
     for(std::size_t i = 0; i < nb; ++i)
     {
       const auto p = get(map, b.number[i]);
-      base.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      base.push_back(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())) - b.origin);
     }
   }
   else
