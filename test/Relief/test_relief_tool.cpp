@@ -267,6 +267,22 @@ TEST_F(Tool, BadInputsExitWithCode2AndNoOutput)
   }
 }
 
+TEST_F(Tool, SizesBeyondDoublePrecisionAreRefused)
+{
+  // a valid square of two triangles whose squared areas overflow, or vanish
+  for(const std::string side : {"1e80", "1e-90"})
+  {
+    const std::string in = p("square_" + side + ".off");
+    std::ofstream(in) << "OFF\n4 2 0\n0 0 0\n" << side << " 0 0\n" << side << ' ' << side << " 0\n0 " << side
+                      << " 0\n3 0 1 2\n3 0 2 3\n";
+    const Outcome r = run("extract " + in + " --labels " + p("l.txt"));
+    EXPECT_EQ(r.code, 3) << side << ": " << r.err;
+    EXPECT_NE(r.err.find(side == "1e80" ? "scale the mesh down" : "scale the mesh up"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err; // one line
+    EXPECT_FALSE(fs::exists(p("l.txt"))) << side;
+  }
+}
+
 TEST_F(Tool, ClosedMeshIsAnchoredOnItsBackground)
 {
   std::ofstream(p("tetra.off")) << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
