@@ -116,27 +116,19 @@ inline Coarse_sampling coarse_sampling(const Mesh_arrays& m, int radius)
   // The seeds' rings, each sorted: the fine vertices listed by aggregate, then
   // the aggregates across their edges, each once (a stamp), not a sort of every
   // fine edge's pair (two thirds of the sampling's time at 60K vertices).
-  std::vector<std::size_t> member_begin(nc + 1, 0), members;
-  for(std::size_t v = 0; v < n; ++v)
-    if(c.aggregate[v] != none)
-      ++member_begin[c.aggregate[v] + 1];
-  for(std::size_t s = 0; s < nc; ++s)
-    member_begin[s + 1] += member_begin[s];
-  members.resize(member_begin[nc]);
-  {
-    std::vector<std::size_t> next(member_begin.begin(), member_begin.end() - 1);
+  const Groups members = group_by_key(nc, [&](const auto& emit) {
     for(std::size_t v = 0; v < n; ++v)
       if(c.aggregate[v] != none)
-        members[next[c.aggregate[v]]++] = v;
-  }
+        emit(c.aggregate[v], v);
+  });
   std::vector<std::size_t> stamp(nc, none);
   coarse.ring_begin.assign(nc + 1, 0);
   for(std::size_t a = 0; a < nc; ++a)
   {
     const std::size_t first = coarse.ring.size();
-    for(std::size_t q = member_begin[a]; q < member_begin[a + 1]; ++q)
+    for(std::size_t q = members.begin[a]; q < members.begin[a + 1]; ++q)
     {
-      const std::size_t v = members[q];
+      const std::size_t v = members.items[q];
       for(std::size_t k = m.ring_begin[v]; k < m.ring_begin[v + 1]; ++k)
       {
         const std::size_t b = c.aggregate[m.ring[k]];

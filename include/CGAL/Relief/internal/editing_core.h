@@ -108,17 +108,13 @@ public:
     const double tolerance = 1e-6 * (m.mean_edge_length > 0. ? m.mean_edge_length : 1.);
     m_tolerance2 = tolerance * tolerance;
     const std::size_t n = m.number_of_vertices();
-    m_star_begin.assign(n + 1, 0);
-    for(const auto& f : m.faces)
-      for(std::size_t v : f)
-        ++m_star_begin[v + 1];
-    for(std::size_t i = 0; i < n; ++i)
-      m_star_begin[i + 1] += m_star_begin[i];
-    m_star.resize(m_star_begin[n]);
-    std::vector<std::size_t> fill(m_star_begin.begin(), m_star_begin.end() - 1);
-    for(std::size_t f = 0; f < m.faces.size(); ++f)
-      for(std::size_t v : m.faces[f])
-        m_star[fill[v]++] = f;
+    Groups stars = group_by_key(n, [&](const auto& emit) {
+      for(std::size_t f = 0; f < m.faces.size(); ++f)
+        for(std::size_t v : m.faces[f])
+          emit(v, f);
+    });
+    m_star_begin.swap(stars.begin);
+    m_star.swap(stars.items);
     m_nb.assign(m.faces.size(), {{-1, -1, -1}});
     for(std::size_t f = 0; f < m.faces.size(); ++f)
       for(std::size_t k = 0; k < 3; ++k)

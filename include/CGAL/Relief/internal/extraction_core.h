@@ -1246,21 +1246,16 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
   const auto split = triangles.cbegin() + (middle - face_of.begin());
   Tree first(triangles.cbegin(), split), second(split, triangles.cend());
   std::vector<Vec3> nb;
-  // the triangles on each vertex, triangles_at[triangles_at_begin[i] ..]
-  std::vector<std::size_t> triangles_at_begin(n + 1, 0), triangles_at;
+  // the triangles on each vertex
+  Groups triangles_at;
   run_side_by_side([&] { run_side_by_side([&] { first.build(); }, [&] { second.build(); }); },
                    [&] {
                      nb = vertex_normals(m, base);
-                     for(std::size_t f : face_of)
-                       for(std::size_t corner : m.faces[f])
-                         ++triangles_at_begin[corner + 1];
-                     for(std::size_t i = 0; i < n; ++i)
-                       triangles_at_begin[i + 1] += triangles_at_begin[i];
-                     triangles_at.resize(triangles_at_begin[n]);
-                     std::vector<std::size_t> next(triangles_at_begin.begin(), triangles_at_begin.end() - 1);
-                     for(std::size_t k = 0; k < face_of.size(); ++k)
-                       for(std::size_t corner : m.faces[face_of[k]])
-                         triangles_at[next[corner]++] = k;
+                     triangles_at = group_by_key(n, [&](const auto& emit) {
+                       for(std::size_t k = 0; k < face_of.size(); ++k)
+                         for(std::size_t corner : m.faces[face_of[k]])
+                           emit(corner, k);
+                     });
                    });
   const auto project = K().construct_projected_point_3_object();
   for_each_index(n, [&](std::size_t i) {
@@ -1273,9 +1268,9 @@ inline std::vector<double> heights_core(const Mesh_arrays& m, const std::vector<
     const K::Point_3 query = P(m.points[i]);
     std::pair<K::Point_3, Iterator> hint(P(base[i]), triangles.cbegin());
     double hint_distance = std::numeric_limits<double>::infinity();
-    for(std::size_t k = triangles_at_begin[i]; k < triangles_at_begin[i + 1]; ++k)
+    for(std::size_t k = triangles_at.begin[i]; k < triangles_at.begin[i + 1]; ++k)
     {
-      const Iterator triangle = triangles.cbegin() + std::ptrdiff_t(triangles_at[k]);
+      const Iterator triangle = triangles.cbegin() + std::ptrdiff_t(triangles_at.items[k]);
       const K::Point_3 c = project(*triangle, query);
       const double d = CGAL::squared_distance(query, c);
       if(d < hint_distance)

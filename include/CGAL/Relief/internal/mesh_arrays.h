@@ -64,6 +64,29 @@ void run_side_by_side(const F& f, const G& g)
 #endif
 }
 
+/// Items grouped by key, each group in the order the pairs came (a counting
+/// sort): the items of key k are items[begin[k] .. begin[k + 1]).
+struct Groups
+{
+  std::vector<std::size_t> begin, items;
+};
+
+/// The groups of the (key, item) pairs that `for_each_pair(emit)` passes to
+/// `emit(key, item)`, keys below `keys`; it is called twice, with the same pairs.
+template <typename ForEachPair>
+Groups group_by_key(std::size_t keys, const ForEachPair& for_each_pair)
+{
+  Groups g;
+  g.begin.assign(keys + 1, 0);
+  for_each_pair([&](std::size_t key, std::size_t) { ++g.begin[key + 1]; });
+  for(std::size_t k = 0; k < keys; ++k)
+    g.begin[k + 1] += g.begin[k];
+  g.items.resize(g.begin[keys]);
+  std::vector<std::size_t> next(g.begin.begin(), g.begin.end() - 1);
+  for_each_pair([&](std::size_t key, std::size_t item) { g.items[next[key]++] = item; });
+  return g;
+}
+
 struct Mesh_arrays
 {
   std::vector<Vec3> points;
