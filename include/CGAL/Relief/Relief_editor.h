@@ -236,7 +236,7 @@ public:
   {
     const std::size_t i = m_number(v);
     const internal::Vec3& p = m_patch.local[i] >= 0 ? m_patch.position[std::size_t(m_patch.local[i])] : m_arrays.points[i];
-    return Point(p.x() + m_origin.x(), p.y() + m_origin.y(), p.z() + m_origin.z());
+    return internal::in_frame<Point>(p, m_origin);
   }
 
   /// Puts the relief back where it was.
@@ -260,7 +260,7 @@ public:
     std::vector<Out_point> points;
     points.reserve(c.points.size());
     for(const internal::Vec3& p : c.points)
-      points.emplace_back(p.x() + m_origin.x(), p.y() + m_origin.y(), p.z() + m_origin.z());
+      points.push_back(internal::in_frame<Out_point>(p, m_origin));
     std::vector<std::vector<std::size_t> > polygons;
     polygons.reserve(c.faces.size());
     for(const auto& f : c.faces)

@@ -41,7 +41,7 @@ Stage_result compute_relief_heights(const TriangleMesh& tmesh, BasePointMap base
                                     const NamedParameters& np = CGAL::parameters::default_values())
 {
   using FT = typename boost::property_traits<HeightMap>::value_type;
-  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np), true);
+  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np));
   if(!ctx.ok())
     return Stage_result{false, ctx.error};
   const std::size_t n = ctx.number.size();

@@ -176,7 +176,7 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
   using Point = typename GetGeomTraits<TriangleMesh>::type::Point_3;
 
   Result result;
-  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np), true);
+  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np));
   if(!ctx.ok())
   {
     result.success = false;

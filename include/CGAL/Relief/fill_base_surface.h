@@ -53,7 +53,7 @@ Stage_result fill_base_surface(const TriangleMesh& tmesh, RegionMap region, Base
                                const NamedParameters& np = CGAL::parameters::default_values())
 {
   using Point = typename boost::property_traits<BasePointMap>::value_type;
-  internal::Mesh_context<TriangleMesh> ctx(tmesh, base_points, true);
+  internal::Mesh_context<TriangleMesh> ctx(tmesh, base_points);
   if(!ctx.ok())
     return Stage_result{false, ctx.error};
   const std::size_t n = ctx.number.size();

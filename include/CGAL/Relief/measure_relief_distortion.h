@@ -89,17 +89,15 @@ Relief_distortion measure_relief_distortion(const TriangleMesh& before, const Tr
   using CGAL::parameters::is_default_parameter;
   using internal::Vec3;
   Relief_distortion r;
-  internal::Mesh_context<TriangleMesh> b(before, get_const_property_map(CGAL::vertex_point, before), true);
-  internal::Mesh_context<TriangleMesh> a(after, get_const_property_map(CGAL::vertex_point, after));
+  internal::Mesh_context<TriangleMesh> b(before, get_const_property_map(CGAL::vertex_point, before));
+  // in the frame of the mesh before: a vertex that did not move keeps its bits
+  internal::Mesh_context<TriangleMesh> a(after, get_const_property_map(CGAL::vertex_point, after), b.origin);
   if(!b.ok() || !a.ok())
   {
     r.success = false;
     r.message = !b.ok() ? "before: " + b.error : "after: " + a.error;
     return r;
   }
-  // both in the frame of the mesh before: a vertex that did not move keeps its bits
-  for(Vec3& p : a.arrays.points)
-    p -= b.origin;
   const std::size_t nb = b.number.size(), na = a.number.size();
   if(source.size() != na)
   {

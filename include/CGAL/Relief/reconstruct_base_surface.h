@@ -55,7 +55,7 @@ Stage_result reconstruct_base_surface(const TriangleMesh& tmesh, VertexNormalMap
   using Point = typename boost::property_traits<BasePointMap>::value_type;
 
   Stage_result result;
-  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np), true);
+  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np));
   if(!ctx.ok())
     return Stage_result{false, ctx.error};
   const std::size_t n = ctx.number.size();

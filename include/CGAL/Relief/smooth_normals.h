@@ -96,7 +96,7 @@ Normal_smoothing_result smooth_normals(const TriangleMesh& tmesh, VertexNormalMa
   using Vector = typename boost::property_traits<VertexNormalMap>::value_type;
 
   Normal_smoothing_result result;
-  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np), true);
+  internal::Mesh_context<TriangleMesh> ctx(tmesh, internal::vertex_point_map(tmesh, np));
   if(!ctx.ok())
   {
     result.success = false;

@@ -21,6 +21,14 @@ namespace CGAL {
 namespace Relief {
 namespace internal {
 
+/// `p`, a position of arrays moved by minus `origin` (see move_near_origin()),
+/// in the mesh's frame.
+template <typename Point>
+Point in_frame(const Vec3& p, const Vec3& origin)
+{
+  return Point(p.x() + origin.x(), p.y() + origin.y(), p.z() + origin.z());
+}
+
 template <typename TriangleMesh>
 struct Mesh_context
 {
@@ -31,28 +39,45 @@ struct Mesh_context
   // positions a function returns get it back, those it is given lose it
   Vec3 origin = Vec3::Zero();
 
-  /// With `near_origin`, the arrays are moved near the origin when the mesh is
-  /// far from it (see move_near_origin()).
+  /// The arrays, moved near the origin when the mesh is far from it (see
+  /// move_near_origin()).
   template <typename VertexPointMap>
-  Mesh_context(const TriangleMesh& tm, VertexPointMap vpm, bool near_origin = false) : number(tm)
+  Mesh_context(const TriangleMesh& tm, VertexPointMap vpm) : number(tm)
   {
-    try
-    {
-      arrays = make_mesh_arrays(tm, vpm, number);
-      if(near_origin)
-        origin = move_near_origin(arrays);
-    }
-    catch(const std::invalid_argument& e)
-    {
-      error = e.what();
-    }
+    if(read(tm, vpm))
+      origin = move_near_origin(arrays);
+  }
+  /// The arrays moved by minus `given`: another mesh's frame, so that a vertex
+  /// the two share keeps its bits.
+  template <typename VertexPointMap>
+  Mesh_context(const TriangleMesh& tm, VertexPointMap vpm, const Vec3& given) : number(tm), origin(given)
+  {
+    if(read(tm, vpm))
+      for(Vec3& p : arrays.points)
+        p -= origin;
   }
   bool ok() const { return error.empty(); }
   /// a position of the arrays in the mesh's frame
   template <typename Point>
   Point in_mesh_frame(const Vec3& p) const
   {
-    return Point(p.x() + origin.x(), p.y() + origin.y(), p.z() + origin.z());
+    return in_frame<Point>(p, origin);
+  }
+
+private:
+  template <typename VertexPointMap>
+  bool read(const TriangleMesh& tm, VertexPointMap vpm)
+  {
+    try
+    {
+      arrays = make_mesh_arrays(tm, vpm, number);
+      return true;
+    }
+    catch(const std::invalid_argument& e)
+    {
+      error = e.what();
+      return false;
+    }
   }
 };
 
