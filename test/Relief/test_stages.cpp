@@ -486,6 +486,70 @@ TEST(FillBaseSurface, OnTheRegionAndFourRingsAsOnTheWholeMesh)
   }
 }
 
+TEST(FillBaseSurface, CoarsePositionRoundsGiveTheLastRoundTheFineOnesBase)
+{
+  // On a mesh finer than eq. (1) needs, the refill's position rounds fill the
+  // coarse sampling: their heights only set the region, and their normals feed
+  // the last round, which fills the mesh itself.
+  namespace I = CGAL::Relief::internal;
+  on_coarse_sampling_cases(
+    [](RS::Base b, const RS::Ground_truth& g, const I::Mesh_context<RS::Mesh>& c, double scale) {
+      const I::Mesh_arrays& m = c.arrays;
+      const std::size_t n = m.number_of_vertices();
+      I::Default_solver solver;
+      std::vector<I::Vec3> smoothed;
+      ASSERT_TRUE(I::smoothed_surface_normals(m, scale, solver, smoothed).success);
+      std::vector<char> relief(n), fixed = m.on_border;
+      for(std::size_t v = 0; v < n; ++v)
+        relief[v] = g.label[c.number[v]] != 0;
+      std::vector<char> region = I::dilate(m, relief, 2);
+      for(std::size_t v = 0; v < n; ++v)
+        region[v] = region[v] && !fixed[v];
+      // the fine rounds: positions with their normals, then the normal fill
+      Eigen::MatrixXd fine_normals;
+      std::vector<I::Vec3> fine_positions = m.points, fine_base = m.points;
+      ASSERT_TRUE(I::fill_base_core(m, region, fine_positions, solver, true, nullptr, &fixed, &fine_normals).success);
+      const std::vector<double> fine_heights = I::heights_core(m, fine_positions, &region);
+      ASSERT_TRUE(I::fill_base_core(m, region, fine_base, solver, false, nullptr, &fixed, &fine_normals).success);
+      const std::vector<double> last_heights = I::heights_core(m, fine_base, &region);
+      for(int radius : {1, 2})
+      {
+        std::vector<I::Vec3> positions, normals;
+        ASSERT_TRUE(I::coarse_filled_base(m, I::coarse_sampling(m, radius), region, fixed, smoothed, positions,
+                                          normals, solver)
+                      .success);
+        const std::vector<double> heights = I::tangent_plane_heights(m, positions);
+        Eigen::MatrixXd given = I::to_matrix(normals);
+        std::vector<I::Vec3> base = m.points;
+        ASSERT_TRUE(I::fill_base_core(m, region, base, solver, false, nullptr, &fixed, &given).success);
+        const std::vector<double> last = I::heights_core(m, base, &region);
+        double round_square = 0., last_off = 0., angle = 0.;
+        for(std::size_t v = 0; v < n; ++v)
+        {
+          if(!region[v])
+          {
+            ASSERT_EQ(positions[v], m.points[v]) << "outside the region the base is the input";
+            ASSERT_EQ(heights[v], 0.);
+          }
+          round_square += std::pow(heights[v] - fine_heights[v], 2);
+          last_off = std::max(last_off, std::abs(last[v] - last_heights[v]));
+          const I::Vec3 fine_normal = fine_normals.row(Eigen::Index(v)).transpose().normalized();
+          angle = std::max(angle, std::acos(std::min(1., normals[v].dot(fine_normal))));
+        }
+        const std::size_t free_count = std::size_t(std::count(region.begin(), region.end(), 1));
+        const std::string at = RS::name(b) + ", radius " + std::to_string(radius);
+        // the round's heights only set the region: measured 0.8 to 1.2% of the
+        // relief's height RMS off the fine round's with balls of 1 ring, 1.2 to
+        // 4% with balls of 2 (coarser than the extraction samples these meshes)
+        EXPECT_LT(std::sqrt(round_square / double(free_count)), (radius == 1 ? 0.02 : 0.06) * g.relief_height) << at;
+        // the normals, 1.2 to 1.8 degrees off, and the last round's heights
+        // from them, 0.01 to 0.03% of the relief's height
+        EXPECT_LT(angle, 2.5 * CGAL_PI / 180.) << at;
+        EXPECT_LT(last_off, 1e-3 * g.relief_height) << at;
+      }
+    });
+}
+
 TEST(SegmentRelief, ZeroHeightsEnterTheMixtureAsOneWeightedSample)
 {
   namespace RI = CGAL::Relief::internal;

@@ -868,6 +868,66 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   });
 }
 
+/// A position round of the refill (see fill_base_core()) on the coarse sampling
+/// `c`: the seeds of `region` filled by the bilaplacian from the others, which
+/// keep their input positions and the input's vertex normals (six right-hand
+/// sides), the fill brought back to the region's fine vertices by a fit in the
+/// tangent plane of `up` (see fit_in_tangent_planes()). Such a round only sets
+/// the region and gives the last round, which fills the mesh itself, its filled
+/// normals (`filled_normals`: the input's vertex normals, filled in the
+/// region). The fill is smooth where the region is, so the seeds resolve it;
+/// the heights of the region then err by the fit's error, which the segmentation
+/// of a position round tolerates since the last round measures again. Fails
+/// where no seed is free or a free part of the sampling has no pinned seed.
+template <typename Solver>
+Solve_status coarse_filled_base(const Mesh_arrays& m, const Coarse_sampling& c, const std::vector<char>& region,
+                                const std::vector<char>& fixed, const std::vector<Vec3>& up, std::vector<Vec3>& base,
+                                std::vector<Vec3>& filled_normals, Solver& solver)
+{
+  const Mesh_arrays& coarse = c.mesh;
+  const std::size_t nc = coarse.number_of_vertices();
+  std::vector<char> on_face(nc, 0);
+  for(const auto& f : coarse.faces)
+    for(std::size_t s : f)
+      on_face[s] = 1;
+  std::vector<char> coarse_region(nc), coarse_fixed(nc);
+  for(std::size_t s = 0; s < nc; ++s)
+  {
+    coarse_region[s] = region[c.seed[s]];
+    coarse_fixed[s] = fixed[c.seed[s]] || !on_face[s];
+  }
+  std::vector<char> pinned;
+  Solve_status status = pin_outside_region(coarse, coarse_region, coarse_fixed, pinned);
+  if(status.success && std::find(pinned.begin(), pinned.end(), 0) == pinned.end())
+  {
+    status.success = false;
+    status.reason = "no seed of the coarse sampling lies in the region";
+  }
+  if(!status.success)
+    return status;
+  const std::vector<Vec3> input_normals = vertex_normals(m, m.points);
+  Eigen::MatrixXd Y(Eigen::Index(nc), 6);
+  for(std::size_t s = 0; s < nc; ++s)
+    Y.row(Eigen::Index(s)) << coarse.points[s].transpose(), input_normals[c.seed[s]].transpose();
+  Sparse own;
+  const Sparse& A = given_or_built_bilaplacian(coarse, nullptr, own, &pinned);
+  status = solve_with_own_solver(
+    solver, [&](auto& coarse_solver) { return solve_pinned(A, Eigen::MatrixXd(), pinned, Y, coarse_solver); });
+  if(!status.success)
+    return status;
+  const std::vector<Vec3> coarse_base = to_points(Y.leftCols(3)), coarse_normals = to_points(Y.rightCols(3));
+  base = m.points;
+  filled_normals = input_normals;
+  const auto up_in_region = [&](std::size_t v) { return region[v] && !fixed[v] ? up[v] : Vec3(Vec3::Zero()); };
+  fit_in_tangent_planes(m, c, coarse_base, on_face, up_in_region,
+                        [&](std::size_t v, const Vec3& fitted) { base[v] = fitted; });
+  fit_in_tangent_planes(m, c, coarse_normals, on_face, up_in_region, [&](std::size_t v, const Vec3& fitted) {
+    if(fitted.squaredNorm() > 0.)
+      filled_normals[v] = fitted.normalized();
+  });
+  return status;
+}
+
 /// The fits work in coordinates centred on the points and scaled by this, so
 /// that their matrices are well conditioned whatever the units.
 inline double rms_distance(const std::vector<Vec3>& points, const Vec3& origin)

@@ -644,6 +644,10 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // results are the same, without arrays over every vertex and face.
   std::unique_ptr<Submesh> part;
   const std::size_t used_vertices = input.number_of_used_vertices();
+  // On a mesh finer than eq. (1)'s cut-off needs, the position rounds fill its
+  // coarse sampling (see coarse_filled_base()); the normals that the last round
+  // takes from them, while the region stands, are these.
+  std::vector<Vec3> coarse_filled_normals;
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
     if(round + 1 >= opt.refinement_iterations)
@@ -657,10 +661,16 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
       if(s.success)
         h = heights_core(input, base);
     }
+    else if(sampling != nullptr && !final_round &&
+            (s = coarse_filled_base(input, *sampling, region, fixed, out.normals, base, coarse_filled_normals, solver))
+              .success)
+      h = tangent_plane_heights(input, base);
     else
     {
       if(!part)
         part = std::make_unique<Submesh>(input, region, 4);
+      if(!coarse_filled_normals.empty() && filled_normals.size() == 0)
+        filled_normals = to_matrix(part->gather(coarse_filled_normals));
       const std::vector<char> part_region = part->gather(region), part_fixed = part->gather(fixed);
       std::vector<Vec3> part_base = part->arrays.points;
       s = fill_base_core(part->arrays, part_region, part_base, solver, !final_round, nullptr, &part_fixed,
@@ -744,6 +754,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     {
       region.swap(next_region);
       filled_normals.resize(0, 3);
+      coarse_filled_normals.clear();
       part.reset();
     }
     if(final_round)
