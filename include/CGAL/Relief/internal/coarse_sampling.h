@@ -192,8 +192,16 @@ void fit_in_tangent_planes(const Mesh_arrays& m, const Coarse_sampling& c, const
       const Vec3 d = coarse.points[s] - m.points[v];
       const double w = std::exp(-d.squaredNorm() / h2);
       const Vec3 basis(1., d.dot(t1), d.dot(t2));
-      normal_matrix += w * basis * basis.transpose();
-      right += w * basis * coarse_values[s].transpose();
+      // the outer products written out (Eigen's product was a call per seed)
+      for(int i = 0; i < 3; ++i)
+      {
+        const double weighted = w * basis[i];
+        for(int j = 0; j < 3; ++j)
+        {
+          normal_matrix(i, j) += weighted * basis[j];
+          right(i, j) += weighted * coarse_values[s][j];
+        }
+      }
       mean += w * coarse_values[s];
     };
     add(a);
@@ -207,7 +215,12 @@ void fit_in_tangent_planes(const Mesh_arrays& m, const Coarse_sampling& c, const
     const double det = normal_matrix.determinant();
     const double tangential = normal_matrix(1, 1) * normal_matrix(2, 2);
     if(ldlt.info() == Eigen::Success && ldlt.isPositive() && det > 1e-6 * normal_matrix(0, 0) * tangential)
-      fitted = (ldlt.solve(right)).row(0).transpose();
+    {
+      // only the fit's constant term is read: the first row of the inverse, one
+      // vector solve (a 3x3 right-hand side takes Eigen's blocked path)
+      const Vec3 first_row = ldlt.solve(Vec3::UnitX());
+      fitted = right.transpose() * first_row;
+    }
     assign(v, fitted);
   });
 }
