@@ -921,6 +921,56 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
 #endif
 }
 
+TEST(DefaultSolver, AnalysesAPatternAheadOfItsFactorization)
+{
+#if !defined(CGAL_RELIEF_USE_CHOLMOD)
+  GTEST_SKIP() << "built without CHOLMOD: SimplicialLDLT orders as it factors, there is no analysis to run ahead";
+#else
+  namespace RI = CGAL::Relief::internal;
+  using Solver = RI::Cholmod_solver;
+  const RI::Sparse A = grid_bilaplacian(30, 1e-3), B = grid_bilaplacian(30, 0.5);
+  const Eigen::MatrixXd rhs = Eigen::MatrixXd::Ones(A.rows(), 3);
+  double d = 0.;
+  Solver ahead(0), plain(0);
+  ahead.analyse(Solver::Matrix(A));
+  EXPECT_EQ(ahead.number_of_analyses(), 1u);
+  EXPECT_EQ(ahead.number_of_analyses_ahead(), 1u);
+  // the factorization of another matrix of that pattern reuses the analysis
+  ASSERT_TRUE(ahead.factor(Solver::Matrix(B), d));
+  EXPECT_EQ(ahead.number_of_analyses(), 1u);
+  ASSERT_TRUE(plain.factor(Solver::Matrix(B), d));
+  Eigen::MatrixXd x, y;
+  ASSERT_TRUE(RI::solve_columns(ahead, rhs, x));
+  ASSERT_TRUE(RI::solve_columns(plain, rhs, y));
+  EXPECT_EQ(x, y);
+  // a system small enough for SimplicialLDLT has nothing to analyse ahead
+  Solver by_default;
+  by_default.analyse(Solver::Matrix(grid_bilaplacian(8, 1e-3)));
+  EXPECT_EQ(by_default.number_of_analyses(), 0u);
+
+  // The refill's last round analyses its cotangent system's pattern, the
+  // uniform bilaplacian's, beside its first integration: its factorization
+  // then analyses nothing (a second analysis would show another pattern).
+  const RS::Ground_truth g = make_case(RS::Base::sphere, RS::Shape::disc, false, true, 60);
+  const RI::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+  const RI::Mesh_arrays& m = c.arrays;
+  std::vector<char> relief(m.number_of_vertices()), fixed = m.on_border;
+  for(std::size_t v = 0; v < relief.size(); ++v)
+    relief[v] = g.label[c.number[v]] != 0;
+  std::vector<char> region = RI::dilate(m, relief, 2);
+  for(std::size_t v = 0; v < region.size(); ++v)
+    region[v] = region[v] && !fixed[v];
+  Eigen::MatrixXd normals;
+  std::vector<RI::Vec3> positions = m.points, base = m.points;
+  Solver first(0), last(0);
+  ASSERT_TRUE(RI::fill_base_core(m, region, positions, first, true, nullptr, &fixed, &normals).success);
+  ASSERT_TRUE(RI::fill_base_core(m, region, base, last, false, nullptr, &fixed, &normals).success);
+  EXPECT_EQ(last.number_of_analyses_ahead(), 1u);
+  EXPECT_EQ(last.number_of_analyses(), 1u);
+  EXPECT_NE(base, m.points);
+#endif
+}
+
 TEST(Bilaplacian, BuiltOnDemandAndOnTheColumnsAPinnedSolveReads)
 {
   namespace RI = CGAL::Relief::internal;

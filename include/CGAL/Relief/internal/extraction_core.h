@@ -825,21 +825,31 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     const bool keeps_factor = &integrator != &solver;
     const std::vector<Vec3> input = base;
     std::vector<Vec3> face_normals = mean_face_normals(m, N);
-    // the first fill integrates the edges as they are
-    std::vector<Vec3> offset(n, Vec3::Zero());
-    status = integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, base, integrator);
-    if(!status.success)
-      return status;
-
-    // The second fill: the offset of the relief's edges taken out, the normals
-    // filled again by the cotangent bilaplacian of the footprint's triangles.
-    // Pinned on less than a tenth of the surface (a region grown over nearly all
-    // of a noisy closed surface, chasing the noise), the fill extrapolates from a
-    // patch: the first fill stays, which the uniform operator keeps smoother
-    // (the second inflated such a sphere by 0.06 where the first found nothing;
-    // the clean closed spheres of the evaluation are pinned on 25% and more).
+    // The second fill below: the offset of the relief's edges taken out, the
+    // normals filled again by the cotangent bilaplacian of the footprint's
+    // triangles. Pinned on less than a tenth of the surface (a region grown over
+    // nearly all of a noisy closed surface, chasing the noise), the fill
+    // extrapolates from a patch: the first fill stays, which the uniform
+    // operator keeps smoother (the second inflated such a sphere by 0.06 where
+    // the first found nothing; the clean closed spheres of the evaluation are
+    // pinned on 25% and more).
     const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
-    if(10 * number_free > 9 * (used_vertices > 0 ? used_vertices : m.number_of_used_vertices()))
+    const bool second_fill =
+      10 * number_free <= 9 * (used_vertices > 0 ? used_vertices : m.number_of_used_vertices());
+    // the first fill integrates the edges as they are, while the other core
+    // analyses the second fill's pattern, the uniform bilaplacian's (0.33 s
+    // of the last round's 3 s at a million vertices)
+    std::vector<Vec3> offset(n, Vec3::Zero());
+    run_side_by_side(
+      [&] { status = integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, base, integrator); },
+      [&] {
+        if(second_fill && keeps_factor)
+        {
+          analyse_pinned(region_bilaplacian(), pinned, solver);
+          Sparse().swap(own);
+        }
+      });
+    if(!status.success || !second_fill)
       return status;
     for(std::size_t i = 0; i < n; ++i)
       if(!pinned[i])

@@ -92,6 +92,9 @@ public:
   /// How many patterns CHOLMOD has analysed (the rest reused an analysis).
   std::size_t number_of_analyses() const { return m_state->analyses; }
 
+  /// How many of them analyse() ran ahead of a factorization.
+  std::size_t number_of_analyses_ahead() const { return m_state->analyses_ahead; }
+
   /// Whether the last successful factorization was CHOLMOD's.
   bool used_cholmod() const { return m_state->factored && m_state->cholmod != nullptr; }
 
@@ -111,44 +114,26 @@ public:
       s.factored = s.ldlt->info() == Eigen::Success && (s.ldlt->vectorD().array() > 0.).all();
       return s.factored;
     }
-    s.ldlt.reset();
-    if(s.cholmod && !same_pattern(s.analysed, M))
-    {
-      // The refill alternates two patterns (its bilaplacian and its Laplacian):
-      // the other one's analysis is kept beside, without its numerical factor.
-      s.cholmod->keep_analysis_only();
-      std::swap(s.cholmod, s.other);
-      std::swap(s.analysed, s.other_analysed);
-    }
-    if(!s.cholmod || !same_pattern(s.analysed, M))
-    {
-      s.cholmod.reset();
-      s.cholmod = std::make_unique<Cholmod_factorization<Matrix::EigenType> >();
-      s.cholmod->setMode(Eigen::CholmodAuto);
-      cholmod_common& c = s.cholmod->cholmod();
-      c.nmethods = 1;
-      c.postorder = 1;
-      c.print = 0; // failures are reported by the caller
-      c.method[0].ordering = nonzeros >= nested_dissection_from ? CHOLMOD_METIS : CHOLMOD_AMD;
-      s.cholmod->analyzePattern(M);
-      // a CHOLMOD built without METIS says so only when asked for it
-      if(s.cholmod->info() != Eigen::Success && c.status == CHOLMOD_NOT_INSTALLED)
-      {
-        c.method[0].ordering = CHOLMOD_AMD;
-        s.cholmod->analyzePattern(M);
-      }
-      if(s.cholmod->info() != Eigen::Success)
-      {
-        s.cholmod.reset();
-        return false;
-      }
-      ++s.analyses;
-      s.analysed.outer.assign(M.outerIndexPtr(), M.outerIndexPtr() + M.outerSize() + 1);
-      s.analysed.inner.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
-    }
+    if(!analysed_for(M, nonzeros))
+      return false;
     s.cholmod->factorize(M);
     s.factored = s.cholmod->info() == Eigen::Success;
     return s.factored;
+  }
+
+  /// Analyses the pattern of `A` for a later factor() of a matrix with that
+  /// pattern, when it goes to CHOLMOD (`SimplicialLDLT` orders as it factors):
+  /// the refill's last round analyses its cotangent system while its first
+  /// integration factors on another solver. Drops the current factor.
+  void analyse(const Matrix& A)
+  {
+    State& s = *m_state;
+    const Matrix::EigenType& M = A.eigen_object();
+    s.factored = false;
+    const Eigen::Index nonzeros = symmetric_nonzeros(M);
+    const std::size_t before = s.analyses;
+    if(!goes_to_ldlt(nonzeros, M.cols()) && analysed_for(M, nonzeros))
+      s.analyses_ahead += s.analyses - before;
   }
 
   bool linear_solver(const Vector& B, Vector& X) { return solve_with_factor(B, X); }
@@ -188,6 +173,49 @@ public:
   }
 
 private:
+  /// Makes `cholmod` hold an analysis of M's pattern: the current one, the one
+  /// kept beside it, or a new one.
+  bool analysed_for(const Matrix::EigenType& M, Eigen::Index nonzeros)
+  {
+    State& s = *m_state;
+    s.ldlt.reset();
+    if(s.cholmod && !same_pattern(s.analysed, M))
+    {
+      // The refill alternates two patterns (its bilaplacian and its Laplacian):
+      // the other one's analysis is kept beside, without its numerical factor.
+      s.cholmod->keep_analysis_only();
+      std::swap(s.cholmod, s.other);
+      std::swap(s.analysed, s.other_analysed);
+    }
+    if(!s.cholmod || !same_pattern(s.analysed, M))
+    {
+      s.cholmod.reset();
+      s.cholmod = std::make_unique<Cholmod_factorization<Matrix::EigenType> >();
+      s.cholmod->setMode(Eigen::CholmodAuto);
+      cholmod_common& c = s.cholmod->cholmod();
+      c.nmethods = 1;
+      c.postorder = 1;
+      c.print = 0; // failures are reported by the caller
+      c.method[0].ordering = nonzeros >= nested_dissection_from ? CHOLMOD_METIS : CHOLMOD_AMD;
+      s.cholmod->analyzePattern(M);
+      // a CHOLMOD built without METIS says so only when asked for it
+      if(s.cholmod->info() != Eigen::Success && c.status == CHOLMOD_NOT_INSTALLED)
+      {
+        c.method[0].ordering = CHOLMOD_AMD;
+        s.cholmod->analyzePattern(M);
+      }
+      if(s.cholmod->info() != Eigen::Success)
+      {
+        s.cholmod.reset();
+        return false;
+      }
+      ++s.analyses;
+      s.analysed.outer.assign(M.outerIndexPtr(), M.outerIndexPtr() + M.outerSize() + 1);
+      s.analysed.inner.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
+    }
+    return true;
+  }
+
   bool goes_to_ldlt(Eigen::Index nonzeros, Eigen::Index columns) const
   {
     if(m_cholmod_from >= 0)
@@ -205,7 +233,7 @@ private:
     std::unique_ptr<Cholmod_factorization<Matrix::EigenType> > cholmod, other;
     Pattern analysed, other_analysed; // the patterns of `cholmod` and `other`
     bool factored = false;
-    std::size_t analyses = 0;
+    std::size_t analyses = 0, analyses_ahead = 0;
   };
 
   template <typename Right_hand_side, typename Solution>
@@ -462,6 +490,17 @@ struct Reads_lower_triangle<CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eige
   : std::true_type
 {};
 
+/// Whether a solver can analyse a pattern ahead of its factorization
+/// (`analyse()`, see analyse_pinned()). False for any solver not named here.
+template <typename Solver>
+struct Analyses_ahead : std::false_type
+{};
+#if defined(CGAL_RELIEF_USE_CHOLMOD)
+template <>
+struct Analyses_ahead<Cholmod_solver> : std::true_type
+{};
+#endif
+
 struct Solve_status
 {
   bool success = true;
@@ -538,11 +577,11 @@ Sparse cotangent_bilaplacian(const Mesh_arrays& m, const std::vector<char>& pinn
     [&](std::size_t k, std::size_t r) { return row_scale[k] * stiffness[r]; }, &columns);
 }
 
-/// Factors the free block of A + diag(d) (the unknowns numbered by `slot`,
-/// -1 for a pinned one).
+/// The free block of A + diag(d) (the unknowns numbered by `slot`, -1 for a
+/// pinned one), as `Solver` takes it.
 template <typename Solver>
-bool factor_free_block(const Sparse& A, const std::vector<Eigen::Index>& slot, Eigen::Index nf, Solver& solver,
-                       const std::vector<double>* diagonal)
+typename Solver::Matrix free_block_matrix(const Sparse& A, const std::vector<Eigen::Index>& slot, Eigen::Index nf,
+                                          const std::vector<double>* diagonal)
 {
   using Matrix = typename Solver::Matrix;
   // The free block, column by column: the free indices keep the order of the
@@ -591,9 +630,49 @@ bool factor_free_block(const Sparse& A, const std::vector<Eigen::Index>& slot, E
   free_block.finalize();
   Matrix M = make_solver_matrix<Matrix>(free_block);
   Sparse().swap(free_block); // M holds its copy: one matrix less at the factorization's peak
+  return M;
+}
 
+/// Factors the free block of A + diag(d) (see free_block_matrix()).
+template <typename Solver>
+bool factor_free_block(const Sparse& A, const std::vector<Eigen::Index>& slot, Eigen::Index nf, Solver& solver,
+                       const std::vector<double>* diagonal)
+{
   typename Solver::NT D;
-  return solver.factor(M, D);
+  return solver.factor(free_block_matrix<Solver>(A, slot, nf, diagonal), D);
+}
+
+/// The unknowns that a solve pinned on `pinned` numbers (-1 for a pinned one),
+/// in the order of the vertices; returns how many.
+inline Eigen::Index free_slots(const std::vector<char>& pinned, std::vector<Eigen::Index>& slot)
+{
+  slot.assign(pinned.size(), -1);
+  Eigen::Index nf = 0;
+  for(std::size_t i = 0; i < pinned.size(); ++i)
+    if(!pinned[i])
+      slot[i] = nf++;
+  return nf;
+}
+
+/// A solver that can analyse a pattern ahead of its factorization does so for
+/// the free block of A pinned on `pinned` (see solve_pinned()); other solvers
+/// analyse as they factor, and this does nothing for them.
+template <typename Solver>
+void analyse_pinned(const Sparse& A, const std::vector<char>& pinned, Solver& solver)
+{
+  if constexpr(Analyses_ahead<Solver>::value)
+  {
+    std::vector<Eigen::Index> slot;
+    const Eigen::Index nf = free_slots(pinned, slot);
+    if(nf > 0)
+      solver.analyse(free_block_matrix<Solver>(A, slot, nf, nullptr));
+  }
+  else
+  {
+    (void)A;
+    (void)pinned;
+    (void)solver;
+  }
 }
 
 /// Solves (A + diag(d)) X = B for the free rows of the n x 3 unknown X, the
@@ -610,11 +689,8 @@ Solve_status solve_pinned(const Sparse& A, const Eigen::MatrixXd& B, const std::
 {
   Solve_status status;
   const Eigen::Index n = A.rows();
-  std::vector<Eigen::Index> slot(std::size_t(n), -1);
-  Eigen::Index nf = 0;
-  for(Eigen::Index i = 0; i < n; ++i)
-    if(!pinned[std::size_t(i)])
-      slot[std::size_t(i)] = nf++;
+  std::vector<Eigen::Index> slot;
+  const Eigen::Index nf = free_slots(pinned, slot);
   if(nf == 0)
     return status;
 
