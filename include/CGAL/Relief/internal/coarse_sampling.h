@@ -162,6 +162,17 @@ inline Coarse_sampling coarse_sampling(const Mesh_arrays& m, int radius)
   return c;
 }
 
+/// The seeds on a coarse face (1), the others (0): a seed on none has no edge
+/// of the sampling, so the systems on it pin such a seed.
+inline std::vector<char> seeds_on_faces(const Coarse_sampling& c)
+{
+  std::vector<char> on_face(c.mesh.number_of_vertices(), 0);
+  for(const auto& f : c.mesh.faces)
+    for(std::size_t s : f)
+      on_face[s] = 1;
+  return on_face;
+}
+
 /// Values at the fine vertices from values at the seeds: at each vertex, a
 /// least-squares linear fit in the plane orthogonal to `up(v)` to the values of
 /// its seed and of the seeds around it (weights exp(-d^2 / h^2), h the coarse

@@ -553,10 +553,7 @@ Solve_status coarse_reconstructed_base(const Mesh_arrays& m, const std::vector<V
   const std::size_t nc = coarse.number_of_vertices();
   // a seed on no coarse face has no edge vector to follow: it is pinned and
   // takes no part in the fit
-  std::vector<char> on_face(nc, 0);
-  for(const auto& f : coarse.faces)
-    for(std::size_t s : f)
-      on_face[s] = 1;
+  const std::vector<char> on_face = seeds_on_faces(c);
   std::vector<Vec3> coarse_smoothed(nc);
   std::vector<char> coarse_fixed(nc);
   for(std::size_t s = 0; s < nc; ++s)
@@ -896,10 +893,7 @@ Solve_status coarse_filled_base(const Mesh_arrays& m, const Coarse_sampling& c, 
 {
   const Mesh_arrays& coarse = c.mesh;
   const std::size_t nc = coarse.number_of_vertices();
-  std::vector<char> on_face(nc, 0);
-  for(const auto& f : coarse.faces)
-    for(std::size_t s : f)
-      on_face[s] = 1;
+  const std::vector<char> on_face = seeds_on_faces(c);
   std::vector<char> coarse_region(nc), coarse_fixed(nc);
   for(std::size_t s = 0; s < nc; ++s)
   {
