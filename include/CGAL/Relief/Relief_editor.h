@@ -124,7 +124,7 @@ public:
       for(std::size_t i = 0; i < base.size(); ++i)
       {
         const auto p = get(map, m_number[i]);
-        base[i] = internal::Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())) - m_origin;
+        base[i] = internal::to_vec3(p) - m_origin;
       }
     }
     else
@@ -157,7 +157,7 @@ public:
     std::vector<char> relief(r.is_relief.begin(), r.is_relief.end());
     std::vector<internal::Vec3> base;
     for(const auto& p : r.base_points)
-      base.push_back(internal::Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())) - m_origin);
+      base.push_back(internal::to_vec3(p) - m_origin);
     setup(relief, base, np);
   }
 
@@ -176,8 +176,7 @@ public:
     Edit_result r = check_vertex(handle, "handle");
     if(!r.success)
       return r;
-    const internal::Vec3 q =
-      internal::Vec3(CGAL::to_double(target.x()), CGAL::to_double(target.y()), CGAL::to_double(target.z())) - m_origin;
+    const internal::Vec3 q = internal::to_vec3(target) - m_origin;
     if(!q.allFinite())
       return failure("the target is not a finite point");
     const internal::Surface_location to = m_base->locate(q);

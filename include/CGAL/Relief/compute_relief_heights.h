@@ -49,7 +49,7 @@ Stage_result compute_relief_heights(const TriangleMesh& tmesh, BasePointMap base
   for(std::size_t i = 0; i < n; ++i)
   {
     const auto& p = get(base_points, ctx.number[i]);
-    base[i] = internal::Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    base[i] = internal::to_vec3(p);
     if(!base[i].allFinite())
       return Stage_result{false, "the base position of vertex " + std::to_string(i) + " is not finite"};
     base[i] -= ctx.origin;

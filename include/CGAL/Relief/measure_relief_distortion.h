@@ -123,7 +123,7 @@ Relief_distortion measure_relief_distortion(const TriangleMesh& before, const Tr
     for(std::size_t i = 0; i < nb; ++i)
     {
       const auto p = get(map, b.number[i]);
-      base.push_back(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())) - b.origin);
+      base.push_back(internal::to_vec3(p) - b.origin);
     }
   }
   else

@@ -63,7 +63,7 @@ Stage_result reconstruct_base_surface(const TriangleMesh& tmesh, VertexNormalMap
   for(std::size_t i = 0; i < n; ++i)
   {
     const auto& v = get(normals, ctx.number[i]);
-    smoothed[i] = internal::Vec3(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
+    smoothed[i] = internal::to_vec3(v);
   }
   std::vector<char> fixed = ctx.arrays.on_border;
   if constexpr(!is_default_parameter<NamedParameters, internal_np::fixed_vertex_map_t>::value)

@@ -194,6 +194,14 @@ inline void build_rings(Mesh_arrays& m)
   m.mean_edge_length = mean_ring_edge_length(m);
 }
 
+/// A CGAL point or vector in double coordinates (a point before any move of
+/// the arrays, see move_near_origin()).
+template <typename PointOrVector>
+Vec3 to_vec3(const PointOrVector& p)
+{
+  return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
 /// Copies a triangle face graph into arrays. Throws std::invalid_argument on a
 /// face that is not a triangle or a coordinate that is not finite.
 template <typename Graph, typename VertexPointMap>
@@ -208,7 +216,7 @@ Mesh_arrays make_mesh_arrays(const Graph& g, VertexPointMap vpm, const Vertex_nu
   for(std::size_t i = 0; i < number.size(); ++i)
   {
     const auto& p = get(vpm, number[i]);
-    Vec3 q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    const Vec3 q = to_vec3(p);
     if(!std::isfinite(q.x()) || !std::isfinite(q.y()) || !std::isfinite(q.z()))
       throw std::invalid_argument("vertex " + std::to_string(i) + " has a coordinate that is not finite");
     m.points.push_back(q);
