@@ -515,8 +515,8 @@ TEST(FillBaseSurface, CoarsePositionRoundsGiveTheLastRoundTheFineOnesBase)
       for(int radius : {1, 2})
       {
         std::vector<I::Vec3> positions, normals;
-        ASSERT_TRUE(I::coarse_filled_base(m, I::coarse_sampling(m, radius), region, fixed, smoothed, positions,
-                                          normals, solver)
+        ASSERT_TRUE(I::coarse_filled_base(m, I::coarse_sampling(m, radius), region, fixed, smoothed,
+                                          I::vertex_normals(m, m.points), positions, normals, solver)
                       .success);
         const std::vector<double> heights = I::tangent_plane_heights(m, positions);
         Eigen::MatrixXd given = I::to_matrix(normals);

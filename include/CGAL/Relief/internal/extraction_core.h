@@ -879,16 +879,18 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
 /// `c`: the seeds of `region` filled by the bilaplacian from the others, which
 /// keep their input positions and the input's vertex normals (six right-hand
 /// sides), the fill brought back to the region's fine vertices by a fit in the
-/// tangent plane of `up` (see fit_in_tangent_planes()). Such a round only sets
+/// tangent plane of `up` (see fit_in_tangent_planes()). `input_normals` are
+/// the vertex normals of `m`, the same in every round. Such a round only sets
 /// the region and gives the last round, which fills the mesh itself, its filled
-/// normals (`filled_normals`: the input's vertex normals, filled in the
-/// region). The fill is smooth where the region is, so the seeds resolve it;
-/// the heights of the region then err by the fit's error, which the segmentation
-/// of a position round tolerates since the last round measures again. Fails
-/// where no seed is free or a free part of the sampling has no pinned seed.
+/// normals (`filled_normals`: `input_normals`, filled in the region). The
+/// fill is smooth where the region is, so the seeds resolve it; the heights of
+/// the region then err by the fit's error, which the segmentation of a position
+/// round tolerates since the last round measures again. Fails where no seed is
+/// free or a free part of the sampling has no pinned seed.
 template <typename Solver>
 Solve_status coarse_filled_base(const Mesh_arrays& m, const Coarse_sampling& c, const std::vector<char>& region,
-                                const std::vector<char>& fixed, const std::vector<Vec3>& up, std::vector<Vec3>& base,
+                                const std::vector<char>& fixed, const std::vector<Vec3>& up,
+                                const std::vector<Vec3>& input_normals, std::vector<Vec3>& base,
                                 std::vector<Vec3>& filled_normals, Solver& solver)
 {
   const Mesh_arrays& coarse = c.mesh;
@@ -909,7 +911,6 @@ Solve_status coarse_filled_base(const Mesh_arrays& m, const Coarse_sampling& c, 
   }
   if(!status.success)
     return status;
-  const std::vector<Vec3> input_normals = vertex_normals(m, m.points);
   Eigen::MatrixXd Y(Eigen::Index(nc), 6);
   for(std::size_t s = 0; s < nc; ++s)
     Y.row(Eigen::Index(s)) << coarse.points[s].transpose(), input_normals[c.seed[s]].transpose();

@@ -648,6 +648,8 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // coarse sampling (see coarse_filled_base()); the normals that the last round
   // takes from them, while the region stands, are these.
   std::vector<Vec3> coarse_filled_normals;
+  const bool coarse_rounds = sampling != nullptr && !smooth_fill;
+  const std::vector<Vec3> input_normals = coarse_rounds ? vertex_normals(input, input.points) : std::vector<Vec3>();
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
     if(round + 1 >= opt.refinement_iterations)
@@ -661,8 +663,9 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
       if(s.success)
         h = heights_core(input, base);
     }
-    else if(sampling != nullptr && !final_round &&
-            (s = coarse_filled_base(input, *sampling, region, fixed, out.normals, base, coarse_filled_normals, solver))
+    else if(coarse_rounds && !final_round &&
+            (s = coarse_filled_base(input, *sampling, region, fixed, out.normals, input_normals, base,
+                                    coarse_filled_normals, solver))
               .success)
       h = tangent_plane_heights(input, base);
     else
