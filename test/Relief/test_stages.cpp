@@ -971,6 +971,54 @@ TEST(DefaultSolver, AnalysesAPatternAheadOfItsFactorization)
 #endif
 }
 
+TEST(FillBaseSurface, PositionsGivenStartTheSecondFillBesideTheFirstIntegration)
+{
+#if !defined(CGAL_RELIEF_USE_CHOLMOD)
+  GTEST_SKIP() << "counts the factorizations of the CHOLMOD solver, which this build does not have";
+#else
+  // The last round's second fill starts over the positions of the round before,
+  // beside its first integration. It is kept where the footprint over the first
+  // integration is the same (a plane), else it runs again over that: either
+  // way the base is the one of the fill in turn.
+  namespace RI = CGAL::Relief::internal;
+  using Solver = RI::Cholmod_solver;
+  for(RS::Base b : {RS::Base::plane, RS::Base::sphere, RS::Base::saddle})
+  {
+    const RS::Ground_truth g = make_case(b, RS::Shape::domes, false, true, 60);
+    const RI::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+    const RI::Mesh_arrays& m = c.arrays;
+    std::vector<char> relief(m.number_of_vertices()), fixed = m.on_border;
+    for(std::size_t v = 0; v < relief.size(); ++v)
+      relief[v] = g.label[c.number[v]] != 0;
+    std::vector<char> region = RI::dilate(m, relief, 2);
+    for(std::size_t v = 0; v < region.size(); ++v)
+      region[v] = region[v] && !fixed[v];
+    Eigen::MatrixXd normals;
+    std::vector<RI::Vec3> positions = m.points;
+    Solver first(0);
+    ASSERT_TRUE(RI::fill_base_core(m, region, positions, first, true, nullptr, &fixed, &normals).success);
+    std::vector<RI::Vec3> in_turn = m.points, beside = m.points;
+    Eigen::MatrixXd normals_in_turn = normals, normals_beside = normals;
+    Solver after(0), started_beside(0);
+    ASSERT_TRUE(RI::fill_base_core(m, region, in_turn, after, false, nullptr, &fixed, &normals_in_turn).success);
+    ASSERT_TRUE(RI::fill_base_core(m, region, beside, started_beside, false, nullptr, &fixed, &normals_beside, 0,
+                                   &positions)
+                  .success);
+    const bool plane = b == RS::Base::plane;
+    EXPECT_EQ(after.number_of_factorizations(), 1u) << RS::name(b);
+    EXPECT_EQ(started_beside.number_of_factorizations(), plane ? 1u : 2u) << RS::name(b);
+    double apart = 0.;
+    for(std::size_t v = 0; v < in_turn.size(); ++v)
+      apart = std::max(apart, (in_turn[v] - beside[v]).norm());
+    if(plane)
+      EXPECT_LE(apart, 1e-9 * g.relief_height);
+    else
+      EXPECT_EQ(apart, 0.) << RS::name(b);
+    EXPECT_NE(in_turn, m.points) << RS::name(b);
+  }
+#endif
+}
+
 TEST(Bilaplacian, BuiltOnDemandAndOnTheColumnsAPinnedSolveReads)
 {
   namespace RI = CGAL::Relief::internal;

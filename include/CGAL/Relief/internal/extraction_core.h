@@ -743,6 +743,25 @@ inline auto footprint_edges(const Mesh_arrays& m, const std::vector<Vec3>& offse
   };
 }
 
+/// Whether the footprints of the edges of `points` (see footprint_edges()) with
+/// the offsets `a` and with `b` agree to 1e-9 of each edge: below the relative
+/// error that a solve of the fills' systems carries anyway (the condition of a
+/// bilaplacian grows as the fourth power of the region's width in edges, 10^8
+/// at 100 edges, times the unit roundoff), so that a fill over either is the same.
+inline bool same_footprint(const Mesh_arrays& m, const std::vector<Vec3>& points, const std::vector<Vec3>& face_normals,
+                           const std::vector<Vec3>& a, const std::vector<Vec3>& b)
+{
+  const auto over_a = footprint_edges(m, a, face_normals), over_b = footprint_edges(m, b, face_normals);
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      const Vec3 e = points[m.faces[f][(k + 1) % 3]] - points[m.faces[f][k]];
+      if((over_a(f, k, e) - over_b(f, k, e)).norm() > 1e-9 * e.norm())
+        return false;
+    }
+  return true;
+}
+
 /// Replaces the base inside `region` by a surface that continues the base
 /// around it. The normals are filled first: inside the region they minimise
 /// ||L N||^2 with the normals around it fixed (eq. (3) with the region as the
@@ -770,12 +789,18 @@ inline auto footprint_edges(const Mesh_arrays& m, const std::vector<Vec3>& offse
 /// factorization, six right-hand sides) and stores them, and a normal fill of
 /// the same region and input takes them from there instead of solving again.
 /// `used_vertices`, when `m` is a Submesh around the region, is the number of
-/// used vertices of the whole mesh (0: those of `m`).
+/// used vertices of the whole mesh (0: those of `m`). `filled_positions`, given
+/// with those normals, are the positions that came with them: the second fill
+/// then starts beside the first integration, over the relief's offset above
+/// them, and is kept where the footprint comes out the same over the first
+/// integration (see same_footprint()): over a plane, since the offset enters
+/// the footprint through the normals' variation along the edges only. A curved
+/// base fills again over the integration, as without them.
 template <typename Solver>
 Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& region, std::vector<Vec3>& base,
                             Solver& solver, bool fill_positions = false, const Sparse* bilaplacian = nullptr,
                             const std::vector<char>* fixed = nullptr, Eigen::MatrixXd* filled_normals = nullptr,
-                            std::size_t used_vertices = 0)
+                            std::size_t used_vertices = 0, const std::vector<Vec3>* filled_positions = nullptr)
 {
   const std::size_t n = m.number_of_vertices();
   const std::vector<char>& never_moves = fixed != nullptr ? *fixed : m.on_border;
@@ -833,39 +858,73 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
     const bool second_fill =
       10 * number_free <= 9 * (used_vertices > 0 ? used_vertices : m.number_of_used_vertices());
-    // the first fill integrates the edges as they are, while the other core
-    // analyses the second fill's pattern, the uniform bilaplacian's (0.33 s
-    // of the last round's 3 s at a million vertices)
-    std::vector<Vec3> offset(n, Vec3::Zero());
-    run_side_by_side(
-      [&] { status = integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, base, integrator); },
-      [&] {
+    const std::vector<Vec3> no_offset(n, Vec3::Zero());
+    const auto offset_over = [&](const std::vector<Vec3>& under) {
+      std::vector<Vec3> offset(n, Vec3::Zero());
+      for(std::size_t i = 0; i < n; ++i)
+        if(!pinned[i])
+        {
+          Vec3 normal = N.row(Eigen::Index(i)).transpose();
+          const double len = normal.norm();
+          if(len > 0.)
+            normal /= len;
+          offset[i] = (input[i] - under[i]).dot(normal) * normal;
+        }
+      return offset;
+    };
+    std::vector<Vec3> offset;
+    Eigen::MatrixXd second;
+    // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
+    const auto fill_normals_again = [&]() {
+      const auto footprint = footprint_edges(m, offset, face_normals);
+      const Sparse cotangent = cotangent_bilaplacian(m, pinned, [&](std::size_t f, std::size_t k) {
+        const auto& tri = m.faces[f];
+        return footprint(f, k, Vec3(input[tri[(k + 1) % 3]] - input[tri[k]]));
+      });
+      second = to_matrix(max_weighted_vertex_normals(m, input));
+      return solve_pinned(cotangent, Eigen::MatrixXd(), pinned, second, solver).success;
+    };
+    bool filled_again = false;
+    const auto integrate_as_they_are = [&] {
+      status = integrate_edge_vectors(m, footprint_edges(m, no_offset, face_normals), pinned, base, integrator);
+    };
+    if(second_fill && keeps_factor && filled_positions != nullptr)
+    {
+      // The first integration (its factor kept for the second) beside the
+      // second fill over the positions given. Where the footprint over the
+      // first integration differs, the second fill runs again over it (its
+      // pattern analysed by then): what differs then is one fill on the other core.
+      offset = offset_over(*filled_positions);
+      run_side_by_side(integrate_as_they_are, [&] { filled_again = fill_normals_again(); });
+      if(!status.success)
+        return status;
+      std::vector<Vec3> measured = offset_over(base);
+      if(!same_footprint(m, input, face_normals, offset, measured))
+      {
+        offset.swap(measured);
+        filled_again = fill_normals_again();
+      }
+      if(!filled_again)
+        return status;
+    }
+    else
+    {
+      // the first fill integrates the edges as they are, while the other core
+      // analyses the second fill's pattern, the uniform bilaplacian's (0.33 s
+      // of the last round's 3 s at a million vertices)
+      run_side_by_side(integrate_as_they_are, [&] {
         if(second_fill && keeps_factor)
         {
           analyse_pinned(region_bilaplacian(), pinned, solver);
           Sparse().swap(own);
         }
       });
-    if(!status.success || !second_fill)
-      return status;
-    for(std::size_t i = 0; i < n; ++i)
-      if(!pinned[i])
-      {
-        Vec3 normal = N.row(Eigen::Index(i)).transpose();
-        const double len = normal.norm();
-        if(len > 0.)
-          normal /= len;
-        offset[i] = (input[i] - base[i]).dot(normal) * normal;
-      }
-    const auto footprint = footprint_edges(m, offset, face_normals);
-    const Sparse cotangent = cotangent_bilaplacian(m, pinned, [&](std::size_t f, std::size_t k) {
-      const auto& tri = m.faces[f];
-      return footprint(f, k, Vec3(input[tri[(k + 1) % 3]] - input[tri[k]]));
-    });
-    Eigen::MatrixXd second = to_matrix(max_weighted_vertex_normals(m, input));
-    // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
-    if(!solve_pinned(cotangent, Eigen::MatrixXd(), pinned, second, solver).success)
-      return status;
+      if(!status.success || !second_fill)
+        return status;
+      offset = offset_over(base);
+      if(!fill_normals_again())
+        return status;
+    }
     face_normals = mean_face_normals(m, second);
     std::vector<Vec3> refilled = input;
     if(integrate_edge_vectors(m, footprint_edges(m, offset, face_normals), pinned, refilled, integrator, keeps_factor)

@@ -676,8 +676,11 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
         filled_normals = to_matrix(part->gather(coarse_filled_normals));
       const std::vector<char> part_region = part->gather(region), part_fixed = part->gather(fixed);
       std::vector<Vec3> part_base = part->arrays.points;
+      // the normals of the round before come with its base (the same region)
+      const std::vector<Vec3> filled_positions =
+        final_round && filled_normals.size() > 0 ? part->gather(out.base) : std::vector<Vec3>();
       s = fill_base_core(part->arrays, part_region, part_base, solver, !final_round, nullptr, &part_fixed,
-                         &filled_normals, used_vertices);
+                         &filled_normals, used_vertices, filled_positions.empty() ? nullptr : &filled_positions);
       if(s.success)
       {
         part->scatter(part_base, base);

@@ -95,6 +95,9 @@ public:
   /// How many of them analyse() ran ahead of a factorization.
   std::size_t number_of_analyses_ahead() const { return m_state->analyses_ahead; }
 
+  /// How many factorizations it has been asked for.
+  std::size_t number_of_factorizations() const { return m_state->factorizations; }
+
   /// Whether the last successful factorization was CHOLMOD's.
   bool used_cholmod() const { return m_state->factored && m_state->cholmod != nullptr; }
 
@@ -104,6 +107,7 @@ public:
     State& s = *m_state;
     const Matrix::EigenType& M = A.eigen_object();
     s.factored = false;
+    ++s.factorizations;
     const Eigen::Index nonzeros = symmetric_nonzeros(M);
     // one factor held at a time: the previous one's memory goes back first
     if(goes_to_ldlt(nonzeros, M.cols()))
@@ -233,7 +237,7 @@ private:
     std::unique_ptr<Cholmod_factorization<Matrix::EigenType> > cholmod, other;
     Pattern analysed, other_analysed; // the patterns of `cholmod` and `other`
     bool factored = false;
-    std::size_t analyses = 0, analyses_ahead = 0;
+    std::size_t analyses = 0, analyses_ahead = 0, factorizations = 0;
   };
 
   template <typename Right_hand_side, typename Solution>
