@@ -20,6 +20,10 @@
 
 #include <gtest/gtest.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -586,6 +590,41 @@ TEST(SegmentRelief, ZeroHeightsEnterTheMixtureAsOneWeightedSample)
   }
   EXPECT_NEAR(fit.weight[1], 1000. / double(g.size()), 1e-3);
   EXPECT_NEAR(fit.mean[1], 1., 0.01);
+}
+
+TEST(SegmentRelief, MixtureFitHasTheSameBitsOnOneThreadAsOnAll)
+{
+#if !defined(CGAL_LINKED_WITH_TBB)
+  GTEST_SKIP() << "compares one thread with several; built without TBB";
+#else
+  // The fit's expectations run in parallel and its sums in order: the thread
+  // count must not move a bit (a reduction in parallel would).
+  namespace RI = CGAL::Relief::internal;
+  std::vector<double> g;
+  std::uint32_t state = 7u;
+  const auto uniform = [&state]() {
+    state = state * 1664525u + 1013904223u;
+    return (double(state >> 8) + 0.5) / double(1u << 24);
+  };
+  // overlapping components, so that EM runs for many iterations
+  for(int i = 0; i < 100000; ++i)
+    g.push_back(i % 3 == 0 ? 0.02 + 0.02 * (uniform() - 0.5) : 0.01 * (uniform() + uniform() + uniform() - 1.5));
+  const RI::Mixture_fit on_all = RI::fit_two_gaussians(g, 1e-6);
+  RI::Mixture_fit on_one;
+  {
+    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    on_one = RI::fit_two_gaussians(g, 1e-6);
+  }
+  ASSERT_TRUE(on_all.has_relief_component);
+  EXPECT_GT(on_all.iterations, 10);
+  EXPECT_EQ(on_one.iterations, on_all.iterations);
+  for(int c = 0; c < 2; ++c)
+  {
+    EXPECT_EQ(on_one.weight[c], on_all.weight[c]);
+    EXPECT_EQ(on_one.mean[c], on_all.mean[c]);
+    EXPECT_EQ(on_one.sigma[c], on_all.sigma[c]);
+  }
+#endif
 }
 
 TEST(MeshArrays, MaxWeightedNormalsAreExactOnASphere)

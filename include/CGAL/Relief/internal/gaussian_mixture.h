@@ -7,6 +7,8 @@
 #ifndef CGAL_RELIEF_INTERNAL_GAUSSIAN_MIXTURE_H
 #define CGAL_RELIEF_INTERNAL_GAUSSIAN_MIXTURE_H
 
+#include <CGAL/Relief/internal/mesh_arrays.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -156,18 +158,17 @@ inline Mixture_fit fit_two_gaussians(const std::vector<double>& g, double sigma_
     log_likelihood = std::log(std::max(sum, 1e-300));
     return sum > 0. ? p[1] / sum : (x > fit.mean[1] ? 1. : 0.);
   };
-  std::vector<double> r1(n - zeros);
+  std::vector<double> r1(n - zeros), log_likelihood(n - zeros);
   double previous = -std::numeric_limits<double>::infinity();
   for(int it = 0; it < 300; ++it)
   {
     const std::vector<double>& x = samples.nonzero;
+    // the exponentials and logarithms in parallel, the sums in order: the bits
+    // of one loop (at 60K heights, 9 of the first segmentation's 10 ms were here)
+    for_each_index(x.size(), [&](std::size_t i) { r1[i] = expectation(x[i], log_likelihood[i]); });
     double loglik = 0., zero_loglik = 0.;
-    for(std::size_t i = 0; i < x.size(); ++i)
-    {
-      double l;
-      r1[i] = expectation(x[i], l);
+    for(double l : log_likelihood)
       loglik += l;
-    }
     const double r_zero = zeros > 0 ? expectation(0., zero_loglik) : 0.;
     loglik += double(zeros) * zero_loglik;
     double wsum[2] = {double(zeros) * (1. - r_zero), double(zeros) * r_zero}, msum[2] = {0., 0.};
