@@ -164,7 +164,8 @@ inline Mixture_fit fit_two_gaussians(const std::vector<double>& g, double sigma_
   {
     const std::vector<double>& x = samples.nonzero;
     // the exponentials and logarithms in parallel, the sums in order: the bits
-    // of one loop (at 60K heights, 9 of the first segmentation's 10 ms were here)
+    // of one loop (the first segmentation at 60K vertices in 7 to 11 ms instead
+    // of 11 to 18 ms)
     for_each_index(x.size(), [&](std::size_t i) { r1[i] = expectation(x[i], log_likelihood[i]); });
     double loglik = 0., zero_loglik = 0.;
     for(double l : log_likelihood)
