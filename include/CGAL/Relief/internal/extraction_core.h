@@ -206,13 +206,16 @@ Solve_status weighted_low_pass(const Mesh_arrays& m, const std::vector<double>& 
 /// relative to the normal variation a base curved at that scale would show.
 /// Eq. (3): reliable normals are hard constraints (the limit of the paper's
 /// large weight w), and the rest minimise ||L N||^2.
+/// `normals_of_m`, when given, are vertex_normals() of `m`.
 template <typename Solver>
 Solve_status smoothed_surface_normals_on_mesh(const Mesh_arrays& m, double scale, Solver& solver,
-                                              std::vector<Vec3>& smoothed_normals, const Sparse* bilaplacian)
+                                              std::vector<Vec3>& smoothed_normals, const Sparse* bilaplacian,
+                                              const std::vector<Vec3>* normals_of_m = nullptr)
 {
   const std::size_t n = m.number_of_vertices();
   const double h = m.mean_edge_length;
-  const std::vector<Vec3> normals = vertex_normals(m, m.points);
+  const std::vector<Vec3> own_normals = normals_of_m != nullptr ? std::vector<Vec3>() : vertex_normals(m, m.points);
+  const std::vector<Vec3>& normals = normals_of_m != nullptr ? *normals_of_m : own_normals;
 
   const double cutoff = std::pow(pi * h / scale, 4);
   // normal variation over a 1-ring (valence 6) of a surface bent at radius `scale`
@@ -271,17 +274,19 @@ inline const Coarse_sampling* coarse_sampling_for(const Mesh_arrays& m, double s
 
 /// Eq. (1) (see smoothed_surface_normals_on_mesh()) on the coarse sampling `c`
 /// (see coarse_sampling()), the smoothed normals brought back to every vertex
-/// (see interpolated_normals()).
+/// (see interpolated_normals()); `normals_of_m`, when given, are vertex_normals() of `m`.
 template <typename Solver>
 Solve_status coarse_smoothed_surface_normals(const Mesh_arrays& m, double scale, const Coarse_sampling& c,
-                                             Solver& solver, std::vector<Vec3>& smoothed_normals)
+                                             Solver& solver, std::vector<Vec3>& smoothed_normals,
+                                             const std::vector<Vec3>* normals_of_m = nullptr)
 {
   std::vector<Vec3> coarse_normals;
   const Solve_status status = solve_with_own_solver(solver, [&](auto& coarse_solver) {
     return smoothed_surface_normals_on_mesh(c.mesh, scale, coarse_solver, coarse_normals, nullptr);
   });
   if(status.success)
-    smoothed_normals = interpolated_normals(m, c, coarse_normals, vertex_normals(m, m.points));
+    smoothed_normals = interpolated_normals(m, c, coarse_normals,
+                                            normals_of_m != nullptr ? *normals_of_m : vertex_normals(m, m.points));
   return status;
 }
 
@@ -298,27 +303,30 @@ Solve_status coarse_smoothed_surface_normals(const Mesh_arrays& m, double scale,
 /// the bilaplacian of a million vertices has a factor of 1.6 GB, that of its
 /// sampling about 6 rings apart one of some tens of MB, and the smoothed normals
 /// vary on the cut-off's scale, which the sampling resolves. `bilaplacian`, when
-/// given, is the fine mesh's.
+/// given, is the fine mesh's; `normals_of_m`, when given, are vertex_normals() of `m`.
 template <typename Solver>
 Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver& solver,
                                       std::vector<Vec3>& smoothed_normals, const Sparse* bilaplacian = nullptr,
-                                      const Coarse_sampling* sampling = nullptr)
+                                      const Coarse_sampling* sampling = nullptr,
+                                      const std::vector<Vec3>* normals_of_m = nullptr)
 {
   Coarse_sampling own;
   const Coarse_sampling* c = coarse_sampling_for(m, scale, sampling, own);
   if(c == nullptr)
-    return smoothed_surface_normals_on_mesh(m, scale, solver, smoothed_normals, bilaplacian);
-  return coarse_smoothed_surface_normals(m, scale, *c, solver, smoothed_normals);
+    return smoothed_surface_normals_on_mesh(m, scale, solver, smoothed_normals, bilaplacian, normals_of_m);
+  return coarse_smoothed_surface_normals(m, scale, *c, solver, smoothed_normals, normals_of_m);
 }
 
 /// As above, the fine mesh's L^T L asked for only when it is solved on.
 template <typename Solver>
 Solve_status smoothed_surface_normals(const Mesh_arrays& m, double scale, Solver& solver,
                                       std::vector<Vec3>& smoothed_normals, const Bilaplacian_on_demand& bilaplacian,
-                                      const Coarse_sampling* sampling = nullptr)
+                                      const Coarse_sampling* sampling = nullptr,
+                                      const std::vector<Vec3>* normals_of_m = nullptr)
 {
   const bool coarse = sampling != nullptr || coarse_smoothing_radius(m, scale) > 0;
-  return smoothed_surface_normals(m, scale, solver, smoothed_normals, coarse ? nullptr : &bilaplacian(), sampling);
+  return smoothed_surface_normals(m, scale, solver, smoothed_normals, coarse ? nullptr : &bilaplacian(), sampling,
+                                  normals_of_m);
 }
 
 /// The vertices whose normal is within `reliable_cosine` of the smoothed one.
@@ -373,22 +381,25 @@ Solve_status coarse_filled_normals(const Mesh_arrays& m, const Coarse_sampling& 
   return status;
 }
 
+/// `normals_of_m`, when given, are vertex_normals() of `m`.
 template <typename Solver>
 Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, double reliable_cosine,
                                             int erosion_rings, const std::vector<char>* forced_unreliable,
                                             Solver& solver, const std::vector<Vec3>* precomputed_smoothed = nullptr,
                                             const Sparse* bilaplacian = nullptr,
-                                            const Coarse_sampling* sampling = nullptr)
+                                            const Coarse_sampling* sampling = nullptr,
+                                            const std::vector<Vec3>* normals_of_m = nullptr)
 {
   Normal_smoothing_output out;
   const std::size_t n = m.number_of_vertices();
-  const std::vector<Vec3> normals = vertex_normals(m, m.points);
+  const std::vector<Vec3> own_normals = normals_of_m != nullptr ? std::vector<Vec3>() : vertex_normals(m, m.points);
+  const std::vector<Vec3>& normals = normals_of_m != nullptr ? *normals_of_m : own_normals;
   std::vector<Vec3> smoothed_normals;
   if(precomputed_smoothed != nullptr)
     smoothed_normals = *precomputed_smoothed;
   else
   {
-    out.status = smoothed_surface_normals(m, scale, solver, smoothed_normals, bilaplacian);
+    out.status = smoothed_surface_normals(m, scale, solver, smoothed_normals, bilaplacian, nullptr, &normals);
     if(!out.status.success)
       return out;
   }

@@ -461,6 +461,13 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     active[i] = input.valence(i) > 0;
 
   Stopwatch clock;
+  // the input's vertex normals, computed once for the stages that read them
+  std::vector<Vec3> input_vertex_normals;
+  const auto input_normals = [&]() -> const std::vector<Vec3>& {
+    if(input_vertex_normals.empty() && n > 0)
+      input_vertex_normals = vertex_normals(input, input.points);
+    return input_vertex_normals;
+  };
   std::vector<Vec3> smoothed_normals;
   // eq. (1)'s coarse sampling of the input, if any, built when first needed
   Coarse_sampling input_sampling;
@@ -470,8 +477,8 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   {
     say("smoothing normals");
     input_sampling_used = coarse_sampling_for(input, smoothing_scale, nullptr, input_sampling);
-    out.status =
-      smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, bilaplacian, input_sampling_used);
+    out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, bilaplacian,
+                                          input_sampling_used, &input_normals());
     if(!out.status.success)
       return out;
   }
@@ -521,7 +528,8 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     coarse_sampling_for(m, smoothing_scale, &m == &input ? input_sampling_used : nullptr, own_sampling);
   Normal_smoothing_output ns = smooth_normals_core(m, smoothing_scale, opt.reliable_normal_cosine,
                                                    opt.reliable_erosion_rings, nullptr, solver, &smoothed_normals,
-                                                   bilaplacian.if_built(), sampling);
+                                                   bilaplacian.if_built(), sampling,
+                                                   &m == &input ? &input_normals() : nullptr);
   out.times.smooth_normals += clock.lap();
   release_factor(solver); // each stage's factor goes back before the next stage's data
   if(!ns.status.success)
@@ -649,7 +657,6 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // takes from them, while the region stands, are these.
   std::vector<Vec3> coarse_filled_normals;
   const bool coarse_rounds = sampling != nullptr && !smooth_fill;
-  const std::vector<Vec3> input_normals = coarse_rounds ? vertex_normals(input, input.points) : std::vector<Vec3>();
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
     if(round + 1 >= opt.refinement_iterations)
@@ -664,7 +671,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
         h = heights_core(input, base);
     }
     else if(coarse_rounds && !final_round &&
-            (s = coarse_filled_base(input, *sampling, region, fixed, out.normals, input_normals, base,
+            (s = coarse_filled_base(input, *sampling, region, fixed, out.normals, input_normals(), base,
                                     coarse_filled_normals, solver))
               .success)
       h = tangent_plane_heights(input, base);
