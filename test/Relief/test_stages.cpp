@@ -62,6 +62,20 @@ void on_coarse_sampling_cases(const Check& check)
     }
 }
 
+/// The true relief of `g` grown by two rings, off the border: the region the
+/// refill's tests fill (the border never moves).
+std::vector<char> refill_region(const RS::Ground_truth& g, const CGAL::Relief::internal::Mesh_context<RS::Mesh>& c)
+{
+  const CGAL::Relief::internal::Mesh_arrays& m = c.arrays;
+  std::vector<char> relief(m.number_of_vertices());
+  for(std::size_t v = 0; v < relief.size(); ++v)
+    relief[v] = g.label[c.number[v]] != 0;
+  std::vector<char> region = CGAL::Relief::internal::dilate(m, relief, 2);
+  for(std::size_t v = 0; v < region.size(); ++v)
+    region[v] = region[v] && !m.on_border[v];
+  return region;
+}
+
 std::vector<bool> grown_truth_region(const RS::Ground_truth& g, int rings)
 {
   std::vector<bool> in(g.mesh.number_of_vertices());
@@ -445,12 +459,7 @@ TEST(FillBaseSurface, OnTheRegionAndFourRingsAsOnTheWholeMesh)
     const RI::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
     const RI::Mesh_arrays& m = c.arrays;
     const std::size_t n = m.number_of_vertices();
-    std::vector<char> relief(n), fixed = m.on_border;
-    for(std::size_t v = 0; v < n; ++v)
-      relief[v] = g.label[c.number[v]] != 0;
-    std::vector<char> region = RI::dilate(m, relief, 2);
-    for(std::size_t v = 0; v < n; ++v)
-      region[v] = region[v] && !fixed[v];
+    const std::vector<char> fixed = m.on_border, region = refill_region(g, c);
     // positions (with their normals) then the normal fill, as the refinement runs them
     const auto fill = [&](const RI::Mesh_arrays& mesh, const std::vector<char>& reg, const std::vector<char>& fix,
                           std::size_t used, std::vector<RI::Vec3>& positions, std::vector<RI::Vec3>& base,
@@ -503,12 +512,7 @@ TEST(FillBaseSurface, CoarsePositionRoundsGiveTheLastRoundTheFineOnesBase)
       I::Default_solver solver;
       std::vector<I::Vec3> smoothed;
       ASSERT_TRUE(I::smoothed_surface_normals(m, scale, solver, smoothed).success);
-      std::vector<char> relief(n), fixed = m.on_border;
-      for(std::size_t v = 0; v < n; ++v)
-        relief[v] = g.label[c.number[v]] != 0;
-      std::vector<char> region = I::dilate(m, relief, 2);
-      for(std::size_t v = 0; v < n; ++v)
-        region[v] = region[v] && !fixed[v];
+      const std::vector<char> fixed = m.on_border, region = refill_region(g, c);
       // the fine rounds: positions with their normals, then the normal fill
       Eigen::MatrixXd fine_normals;
       std::vector<I::Vec3> fine_positions = m.points, fine_base = m.points;
@@ -993,12 +997,7 @@ TEST(DefaultSolver, AnalysesAPatternAheadOfItsFactorization)
   const RS::Ground_truth g = make_case(RS::Base::sphere, RS::Shape::disc, false, true, 60);
   const RI::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
   const RI::Mesh_arrays& m = c.arrays;
-  std::vector<char> relief(m.number_of_vertices()), fixed = m.on_border;
-  for(std::size_t v = 0; v < relief.size(); ++v)
-    relief[v] = g.label[c.number[v]] != 0;
-  std::vector<char> region = RI::dilate(m, relief, 2);
-  for(std::size_t v = 0; v < region.size(); ++v)
-    region[v] = region[v] && !fixed[v];
+  const std::vector<char> fixed = m.on_border, region = refill_region(g, c);
   Eigen::MatrixXd normals;
   std::vector<RI::Vec3> positions = m.points, base = m.points;
   Solver first(0), last(0);
@@ -1026,12 +1025,7 @@ TEST(FillBaseSurface, PositionsGivenStartTheSecondFillBesideTheFirstIntegration)
     const RS::Ground_truth g = make_case(b, RS::Shape::domes, false, true, 60);
     const RI::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
     const RI::Mesh_arrays& m = c.arrays;
-    std::vector<char> relief(m.number_of_vertices()), fixed = m.on_border;
-    for(std::size_t v = 0; v < relief.size(); ++v)
-      relief[v] = g.label[c.number[v]] != 0;
-    std::vector<char> region = RI::dilate(m, relief, 2);
-    for(std::size_t v = 0; v < region.size(); ++v)
-      region[v] = region[v] && !fixed[v];
+    const std::vector<char> fixed = m.on_border, region = refill_region(g, c);
     Eigen::MatrixXd normals;
     std::vector<RI::Vec3> positions = m.points;
     Solver first(0);
