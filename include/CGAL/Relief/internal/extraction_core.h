@@ -767,7 +767,8 @@ inline bool same_footprint(const Mesh_arrays& m, const std::vector<Vec3>& points
     for(std::size_t k = 0; k < 3; ++k)
     {
       const Vec3 e = points[m.faces[f][(k + 1) % 3]] - points[m.faces[f][k]];
-      if((over_a(f, k, e) - over_b(f, k, e)).norm() > 1e-9 * e.norm())
+      // written so that a value that is not finite differs
+      if(!((over_a(f, k, e) - over_b(f, k, e)).norm() <= 1e-9 * e.norm()))
         return false;
     }
   return true;
