@@ -158,6 +158,17 @@ private:
   mutable bool m_built = false;
 };
 
+/// The vertex normals of `m`: `given` when the caller has them (see
+/// vertex_normals()), else computed into `own`.
+inline const std::vector<Vec3>& given_or_own_vertex_normals(const Mesh_arrays& m, const std::vector<Vec3>* given,
+                                                            std::vector<Vec3>& own)
+{
+  if(given != nullptr)
+    return *given;
+  own = vertex_normals(m, m.points);
+  return own;
+}
+
 /// Runs `solve` on a coarse sampling's system with a solver of its own when one
 /// can be made, else with `solver`: the caller's solver keeps its analysis of
 /// the fine pattern, which the detail-scale search refactors between these
@@ -214,8 +225,8 @@ Solve_status smoothed_surface_normals_on_mesh(const Mesh_arrays& m, double scale
 {
   const std::size_t n = m.number_of_vertices();
   const double h = m.mean_edge_length;
-  const std::vector<Vec3> own_normals = normals_of_m != nullptr ? std::vector<Vec3>() : vertex_normals(m, m.points);
-  const std::vector<Vec3>& normals = normals_of_m != nullptr ? *normals_of_m : own_normals;
+  std::vector<Vec3> own_normals;
+  const std::vector<Vec3>& normals = given_or_own_vertex_normals(m, normals_of_m, own_normals);
 
   const double cutoff = std::pow(pi * h / scale, 4);
   // normal variation over a 1-ring (valence 6) of a surface bent at radius `scale`
@@ -284,9 +295,10 @@ Solve_status coarse_smoothed_surface_normals(const Mesh_arrays& m, double scale,
   const Solve_status status = solve_with_own_solver(solver, [&](auto& coarse_solver) {
     return smoothed_surface_normals_on_mesh(c.mesh, scale, coarse_solver, coarse_normals, nullptr);
   });
+  std::vector<Vec3> own_normals;
   if(status.success)
-    smoothed_normals = interpolated_normals(m, c, coarse_normals,
-                                            normals_of_m != nullptr ? *normals_of_m : vertex_normals(m, m.points));
+    smoothed_normals =
+      interpolated_normals(m, c, coarse_normals, given_or_own_vertex_normals(m, normals_of_m, own_normals));
   return status;
 }
 
@@ -392,8 +404,8 @@ Normal_smoothing_output smooth_normals_core(const Mesh_arrays& m, double scale, 
 {
   Normal_smoothing_output out;
   const std::size_t n = m.number_of_vertices();
-  const std::vector<Vec3> own_normals = normals_of_m != nullptr ? std::vector<Vec3>() : vertex_normals(m, m.points);
-  const std::vector<Vec3>& normals = normals_of_m != nullptr ? *normals_of_m : own_normals;
+  std::vector<Vec3> own_normals;
+  const std::vector<Vec3>& normals = given_or_own_vertex_normals(m, normals_of_m, own_normals);
   std::vector<Vec3> smoothed_normals;
   if(precomputed_smoothed != nullptr)
     smoothed_normals = *precomputed_smoothed;
@@ -885,6 +897,9 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
       return offset;
     };
     std::vector<Vec3> offset;
+    // the second fill's pinned normals: the same for a fill made again
+    const Eigen::MatrixXd pinned_normals =
+      second_fill ? to_matrix(max_weighted_vertex_normals(m, input)) : Eigen::MatrixXd();
     Eigen::MatrixXd second;
     // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
     const auto fill_normals_again = [&]() {
@@ -893,7 +908,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
         const auto& tri = m.faces[f];
         return footprint(f, k, Vec3(input[tri[(k + 1) % 3]] - input[tri[k]]));
       });
-      second = to_matrix(max_weighted_vertex_normals(m, input));
+      second = pinned_normals;
       return solve_pinned(cotangent, Eigen::MatrixXd(), pinned, second, solver).success;
     };
     bool filled_again = false;
