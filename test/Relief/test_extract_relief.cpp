@@ -341,7 +341,7 @@ Scan_quality run_scan_case(const RS::Case& c)
 
 TEST(ScanInput, TexturedBackgroundStaysBackground)
 {
-  // nine of the 32 textured cases of the evaluation, at least one per base (30 of the 32 meet the bar)
+  // ten of the 40 textured cases of the evaluation, at least one per base (39 of the 40 meet the bar)
   for(const RS::Case& c : {scan_case(RS::Base::plane, RS::Shape::disc, 0.15, true, 0., true),
                            // half of the periodic texture left in the base by a refill at the detail
                            // scale bent it by 7.6% (plane) and 5.7% (sphere) of the relief's height
@@ -358,7 +358,10 @@ TEST(ScanInput, TexturedBackgroundStaysBackground)
                            // the eroded reliable set's plateau starts at 12 h, where the smoothing
                            // refill sank the base by 7.8% and 9.2%: the next finer scale is kept
                            scan_case(RS::Base::sphere, RS::Shape::strokes, 0.15, false, 0.),
-                           scan_case(RS::Base::sphere, RS::Shape::several, 0.15, false, 0.)})
+                           scan_case(RS::Base::sphere, RS::Shape::several, 0.15, false, 0.),
+                           // the waves bend back within the band, which the last round's cubic
+                           // follows: with the quadric the base was 6.4% off and the IoU 0.78
+                           scan_case(RS::Base::waves, RS::Shape::domes, 0.15, true, 0.)})
   {
     const Scan_quality q = run_scan_case(c);
     EXPECT_GE(q.iou, 0.95) << c.label();

@@ -696,6 +696,7 @@ TEST(LocalBaseModel, FitsSpheresPlanesAndSaddles)
   const auto on_saddle = [](double x, double y) { return Vec3(x, y, 0.5 * x * y); };
   const auto saddle_normal = [](const Vec3& p) { return Vec3(Vec3(-0.5 * p.y(), -0.5 * p.x(), 1.).normalized()); };
   auto [saddle_points, saddle_normals] = annulus(on_saddle, saddle_normal);
+  const std::vector<Vec3> plain_saddle_points = saddle_points;
   const RI::Local_base_model saddle = RI::fit_local_base_model(saddle_points, saddle_normals);
   ASSERT_TRUE(saddle.valid);
   EXPECT_FALSE(saddle.use_sphere);
@@ -728,6 +729,30 @@ TEST(LocalBaseModel, FitsSpheresPlanesAndSaddles)
   EXPECT_FALSE(RI::fit_local_base_model(std::vector<Vec3>(plane_points.begin(), plane_points.begin() + 4),
                                         std::vector<Vec3>(plane_normals.begin(), plane_normals.begin() + 4))
                  .valid);
+
+  // a base that bends back within the band, as a wave does: the cubic height
+  // function follows it under the region, the quadric and the sphere cannot
+  // (x^3 - 3 x y^2 has no mean slope over the annulus, so that its mean normal is z)
+  const auto on_wave = [](double x, double y) { return Vec3(x, y, 2. * (x * x * x - 3. * x * y * y)); };
+  const auto wave_normal = [](const Vec3& p) {
+    const double x = p.x(), y = p.y();
+    return Vec3(Vec3(-6. * (x * x - y * y), 12. * x * y, 1.).normalized());
+  };
+  const auto [wave_points, wave_normals] = annulus(on_wave, wave_normal);
+  const auto off_wave = [&](const Vec3& q) { return std::abs(q.z() - on_wave(q.x(), q.y()).z()); };
+  const Vec3 inside(0.2, 0.05, 0.5);
+  const RI::Local_base_model cubic = RI::fit_local_base_model(wave_points, wave_normals, true, 3);
+  ASSERT_TRUE(cubic.valid);
+  EXPECT_FALSE(cubic.use_sphere);
+  EXPECT_EQ(cubic.height_function.degree, 3);
+  EXPECT_LT(off_wave(cubic.project(inside)), 1e-9);
+  const RI::Local_base_model quadric = RI::fit_local_base_model(wave_points, wave_normals);
+  ASSERT_TRUE(quadric.valid);
+  EXPECT_GT(off_wave(quadric.project(inside)), 1e-3);
+  // on the saddle, the cubic's extra terms vanish
+  const RI::Height_polynomial saddle_cubic = RI::fit_height_polynomial(plain_saddle_points, saddle_normals, 3);
+  ASSERT_TRUE(saddle_cubic.valid);
+  EXPECT_LT(saddle_cubic.c.tail<4>().cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(ComputeReliefHeights, MatchTheTrueHeightsOverTheTrueBase)

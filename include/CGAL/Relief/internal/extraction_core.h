@@ -1104,19 +1104,32 @@ inline Algebraic_sphere fit_algebraic_sphere(const std::vector<Vec3>& points)
   return s;
 }
 
-/// A quadratic height function over a plane, z = c0 + c1 x + c2 y + c3 x^2 +
-/// c4 xy + c5 y^2 in the frame (origin; u, v, w): a paraboloid, a parabolic
-/// cylinder or a saddle, which a sphere cannot follow.
-struct Height_quadric
+/// A quadratic or cubic height function over a plane, z = c0 + c1 x + c2 y +
+/// c3 x^2 + c4 xy + c5 y^2 (+ c6 x^3 + c7 x^2 y + c8 x y^2 + c9 y^3) in the
+/// frame (origin; u, v, w): a paraboloid, a parabolic cylinder or a saddle,
+/// which a sphere cannot follow, and with the cubic terms a base that bends
+/// back within the band (a wave).
+struct Height_polynomial
 {
   Vec3 origin = Vec3::Zero(), u = Vec3::UnitX(), v = Vec3::UnitY(), w = Vec3::UnitZ();
   double scale = 1.;
-  Eigen::Matrix<double, 6, 1> c = Eigen::Matrix<double, 6, 1>::Zero();
+  int degree = 2; // 2 or 3
+  Eigen::Matrix<double, 10, 1> c = Eigen::Matrix<double, 10, 1>::Zero();
   bool valid = false;
 
+  static Eigen::Matrix<double, 10, 1> monomials(double x, double y)
+  {
+    Eigen::Matrix<double, 10, 1> z;
+    z << 1., x, y, x * x, x * y, y * y, x * x * x, x * x * y, x * y * y, y * y * y;
+    return z;
+  }
+  static int number_of_terms(int degree) { return degree == 3 ? 10 : 6; }
   double height(double x, double y) const
   {
-    return c(0) + c(1) * x + c(2) * y + c(3) * x * x + c(4) * x * y + c(5) * y * y;
+    const double quadratic = c(0) + c(1) * x + c(2) * y + c(3) * x * x + c(4) * x * y + c(5) * y * y;
+    if(degree != 3)
+      return quadratic;
+    return quadratic + c(6) * x * x * x + c(7) * x * x * y + c(8) * x * y * y + c(9) * y * y * y;
   }
   /// The point of the surface above or below `p`.
   Vec3 project(const Vec3& p) const
@@ -1128,13 +1141,37 @@ struct Height_quadric
   double distance(const Vec3& p) const { return (p - project(p)).norm(); }
 };
 
-/// The height function fitted to `points` by least squares over the plane of
-/// their mean normal `normal`; not valid where the points do not form a graph
-/// over it (a normal at more than 75 degrees from it).
-inline Height_quadric fit_height_quadric(const std::vector<Vec3>& points, const std::vector<Vec3>& normals)
+/// The least-squares coefficients of the first `Terms` monomials of `q`'s frame.
+template <int Terms>
+bool fit_height_coefficients(const std::vector<Vec3>& points, Height_polynomial& q)
 {
-  Height_quadric q;
-  if(points.size() < 6 || normals.size() != points.size())
+  Eigen::Matrix<double, Terms, Terms> M = Eigen::Matrix<double, Terms, Terms>::Zero();
+  Eigen::Matrix<double, Terms, 1> r = Eigen::Matrix<double, Terms, 1>::Zero();
+  for(const Vec3& p : points)
+  {
+    const Vec3 d = (p - q.origin) / q.scale;
+    const Eigen::Matrix<double, Terms, 1> z =
+      Height_polynomial::monomials(d.dot(q.u), d.dot(q.v)).template head<Terms>();
+    M += z * z.transpose();
+    r += d.dot(q.w) * z;
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, Terms, Terms> > ldlt(M);
+  if(ldlt.info() != Eigen::Success)
+    return false;
+  q.c.setZero();
+  q.c.template head<Terms>() = ldlt.solve(r);
+  return true;
+}
+
+/// The height function of `degree` 2 or 3 fitted to `points` by least squares
+/// over the plane of their mean normal; not valid where the points do not form
+/// a graph over it (a normal at more than 75 degrees from it).
+inline Height_polynomial fit_height_polynomial(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
+                                               int degree = 2)
+{
+  Height_polynomial q;
+  q.degree = degree == 3 ? 3 : 2;
+  if(points.size() < std::size_t(Height_polynomial::number_of_terms(q.degree)) || normals.size() != points.size())
     return q;
   Vec3 mean_normal = Vec3::Zero();
   for(std::size_t i = 0; i < points.size(); ++i)
@@ -1154,63 +1191,51 @@ inline Height_quadric fit_height_quadric(const std::vector<Vec3>& points, const 
   q.scale = rms_distance(points, q.origin);
   if(!(q.scale > 0.))
     return q;
-  Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> r = Eigen::Matrix<double, 6, 1>::Zero();
-  for(const Vec3& p : points)
-  {
-    const Vec3 d = (p - q.origin) / q.scale;
-    const double x = d.dot(q.u), y = d.dot(q.v);
-    Eigen::Matrix<double, 6, 1> z;
-    z << 1., x, y, x * x, x * y, y * y;
-    M += z * z.transpose();
-    r += d.dot(q.w) * z;
-  }
-  const Eigen::LDLT<Eigen::Matrix<double, 6, 6> > ldlt(M);
-  if(ldlt.info() != Eigen::Success)
+  if(!(q.degree == 3 ? fit_height_coefficients<10>(points, q) : fit_height_coefficients<6>(points, q)))
     return q;
-  q.c = ldlt.solve(r);
   q.valid = std::isfinite(q.c.squaredNorm());
   return q;
 }
 
 /// The surface a background is taken to follow around a part of the fill's
-/// region: the sphere (or plane) or the quadratic height function that lies
-/// nearer the points in the RMS.
+/// region: the sphere (or plane) or the height function that lies nearer the
+/// points in the RMS.
 struct Local_base_model
 {
   Algebraic_sphere sphere;
-  Height_quadric quadric;
+  Height_polynomial height_function;
   bool use_sphere = false, valid = false;
-  Vec3 project(const Vec3& p) const { return use_sphere ? sphere.project(p) : quadric.project(p); }
+  Vec3 project(const Vec3& p) const { return use_sphere ? sphere.project(p) : height_function.project(p); }
 };
 
+/// `height_degree` is that of the height function, 2 or 3.
 inline Local_base_model fit_local_base_model(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
-                                             bool robust = true)
+                                             bool robust = true, int height_degree = 2)
 {
   Local_base_model model;
   model.sphere = fit_algebraic_sphere(points);
-  model.quadric = fit_height_quadric(points, normals);
-  model.valid = model.sphere.valid || model.quadric.valid;
+  model.height_function = fit_height_polynomial(points, normals, height_degree);
+  model.valid = model.sphere.valid || model.height_function.valid;
   if(!model.valid)
     return model;
   std::vector<double> sphere_distance(points.size(), std::numeric_limits<double>::infinity());
-  std::vector<double> quadric_distance = sphere_distance;
-  double sphere_error = 0., quadric_error = 0.;
+  std::vector<double> height_distance = sphere_distance;
+  double sphere_error = 0., height_error = 0.;
   for(std::size_t i = 0; i < points.size(); ++i)
   {
     if(model.sphere.valid)
       sphere_distance[i] = (points[i] - model.sphere.project(points[i])).norm();
-    if(model.quadric.valid)
-      quadric_distance[i] = model.quadric.distance(points[i]);
+    if(model.height_function.valid)
+      height_distance[i] = model.height_function.distance(points[i]);
     sphere_error += sphere_distance[i] * sphere_distance[i];
-    quadric_error += quadric_distance[i] * quadric_distance[i];
+    height_error += height_distance[i] * height_distance[i];
   }
-  model.use_sphere = sphere_error < quadric_error;
+  model.use_sphere = sphere_error < height_error;
   if(!robust)
     return model;
   // The band's inner rings may still hold a relief's foot, which would bend
   // the fit: points more than 3 robust deviations off the chosen model go.
-  const std::vector<double>& distance = model.use_sphere ? sphere_distance : quadric_distance;
+  const std::vector<double>& distance = model.use_sphere ? sphere_distance : height_distance;
   std::vector<double> sorted = distance;
   std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
   const double limit = 3. * 1.4826 * sorted[sorted.size() / 2];
@@ -1223,7 +1248,7 @@ inline Local_base_model fit_local_base_model(const std::vector<Vec3>& points, co
     }
   if(kept_points.size() == points.size() || 2 * kept_points.size() < points.size())
     return model;
-  const Local_base_model refit = fit_local_base_model(kept_points, kept_normals, false);
+  const Local_base_model refit = fit_local_base_model(kept_points, kept_normals, false, height_degree);
   return refit.valid ? refit : model;
 }
 
@@ -1242,11 +1267,12 @@ inline Local_base_model fit_local_base_model(const std::vector<Vec3>& points, co
 /// surface. F(S) sinks as F(x) does, so the difference restores the fitted
 /// surface's bend, and what F still smooths is the texture about it. The
 /// correction fades out across the band's outer half; both fills take one
-/// factorization.
+/// factorization. `height_degree` (2 or 3) is that of the height function
+/// that the surface may be instead of a sphere.
 template <typename Solver>
 Solve_status smoothing_fill_core(const Mesh_arrays& m, const std::vector<char>& region, std::vector<Vec3>& base,
                                  Solver& solver, const Sparse& bilaplacian, double data_weight,
-                                 const std::vector<char>& fixed, int band_rings)
+                                 const std::vector<char>& fixed, int band_rings, int height_degree = 2)
 {
   const std::size_t n = m.number_of_vertices();
   std::vector<char> pinned;
@@ -1290,7 +1316,8 @@ Solve_status smoothing_fill_core(const Mesh_arrays& m, const std::vector<char>& 
     }
   std::vector<Local_base_model> model(std::size_t(parts) + 1);
   for(int p = 1; p <= parts; ++p)
-    model[std::size_t(p)] = fit_local_base_model(band[std::size_t(p)], band_normals[std::size_t(p)]);
+    model[std::size_t(p)] =
+      fit_local_base_model(band[std::size_t(p)], band_normals[std::size_t(p)], true, height_degree);
 
   Eigen::MatrixXd X(Eigen::Index(n), 6), B = Eigen::MatrixXd::Zero(Eigen::Index(n), 6);
   std::vector<double> fade(n, 0.);

@@ -666,7 +666,13 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     Solve_status s;
     if(smooth_fill)
     {
-      s = smoothing_fill_core(input, region, base, solver, bilaplacian(), data_weight, fixed, band_rings);
+      // A cubic follows a base that bends back within the band (a wave), which
+      // a quadric cannot; but while the region grows, the band may still hold
+      // the relief's foot, and the cubic bends to it and carries the bend under
+      // the region. The last round's band lies beyond the region the rounds
+      // grew, so the cubic is taken there only.
+      s = smoothing_fill_core(input, region, base, solver, bilaplacian(), data_weight, fixed, band_rings,
+                              final_round ? 3 : 2);
       if(s.success)
         h = heights_core(input, base);
     }
