@@ -105,7 +105,8 @@ struct Extraction_result : Segmentation_result
 /// paper's chain alone cannot guarantee (see the user manual). Once fine detail was
 /// removed (`detail_scale`), the refill smooths the background instead of pinning it, and
 /// fills the offset from a sphere or quadratic height function fitted to the background
-/// around each part of the region, so that a curved base does not sink under it.
+/// around each part of the region (cubic in the last round only: while the region grows,
+/// the band may still hold the relief's foot), so that a curved base does not sink under it.
 /// On a mesh finer than 300 mean edge lengths along its bounding-box diagonal, the
 /// first base, which only has to set the relief apart, is reconstructed on the coarse
 /// sampling that `smooth_normals()` uses there (0.27 s instead of 11.6 s at a million
