@@ -267,6 +267,42 @@ TEST_F(Tool, BadInputsExitWithCode2AndNoOutput)
   }
 }
 
+// CGAL 5.5.1's OFF reader converts these values unchecked (undefined behaviour
+// there, found by the fuzzer): each is refused before it, and says why.
+TEST_F(Tool, OffValuesCgalWouldConvertUncheckedAreRefused)
+{
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(p(name), std::ios::binary) << text;
+    return p(name);
+  };
+  const std::vector<std::pair<std::string, std::string> > bad = {
+    {write("face_size.off", "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n"), "face 0 does not list"},
+    {write("keyword_dash.off", "OFF-3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n"), "face 0 does not list"},
+    {write("counts_line.off", "OFF 1 1 0 0 0 0\n-1 0 0\n3 0 0 0\n"), "face 0 does not list"},
+    {write("index_huge.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1e30\n"), "refers to vertex 1e+30"},
+    {write("edges.off", "OFF\n3 1 2000000000\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "edge counts"},
+    {write("colour.off", "COFF\n3 1 0\n0 0 0 300 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n"), "colour component 300"},
+    {write("colour_real.off", "COFF\n3 1 0\n0 0 0 -0.5 0 0.1\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2\n"), "colour component -0.5"},
+    {write("colour_index.off", "COFF\n3 1 0\n0 0 0 -7\n1 0 0 -7\n0 1 0 -7\n3 0 1 2\n"), "colour index"},
+    {write("colour_two.off", "COFF\n3 1 0\n0 0 0 1 1\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2\n"), "2 colour components"},
+    {write("colour_missing.off", "COFF\n3 1 0\n0 0 0 1 1 1\n1 0 0\n0 1 0 0 0 1\n3 0 1 2\n"), "vertex 1 has no colour"},
+    {write("face_colour.off", "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 2 0.5 0.5\n"), "face 0 has a colour component 2 outside 0..1"},
+    {write("normal_short.off", "NOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "fewer than 6 numbers"},
+    {write("textures.off", "STOFF\n3 1 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n"), "variant 'STOFF'"},
+    {write("homogeneous.off", "4OFF\n3 1 0\n0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n"), "variant '4OFF'"},
+    {write("binary.off", std::string("OFF BINARY\n\0\0\0\3", 15)), "binary OFF"},
+    {write("skeleton.off", "SKEL\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "not an OFF file"},
+  };
+  for(const auto& [in, reason] : bad)
+  {
+    const Outcome r = run("extract " + in + " --labels " + p("l.txt"));
+    EXPECT_EQ(r.code, 2) << in << ": " << r.err;
+    EXPECT_NE(r.err.find(reason), std::string::npos) << in << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(p("l.txt"))) << in;
+  }
+}
+
 TEST_F(Tool, SizesBeyondDoublePrecisionAreRefused)
 {
   // a valid square of two triangles whose squared areas overflow, or vanish
@@ -381,6 +417,23 @@ TEST_F(Tool, ReadsEveryFormat)
   const Outcome r = run("extract " + p("m.stl") + " --labels " + p("stl.txt") + " --report " + p("stl.json"));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(slurp(p("stl.json")).find("\"vertices\": " + std::to_string(nv)), std::string::npos);
+  // the colour and normal variants of OFF: the same mesh, the same labels
+  for(const std::string keyword : {"COFF", "NOFF", "CNOFF"})
+  {
+    const bool colors = keyword[0] == 'C', normals = keyword.find('N') != std::string::npos;
+    std::ofstream variant(p(keyword + ".off"));
+    variant.precision(17);
+    variant << keyword << ' ' << nv << ' ' << nf << " 0\n";
+    for(const auto& q : pts)
+      variant << q[0] << ' ' << q[1] << ' ' << q[2] << (normals ? " 0 0 1" : "") << (colors ? " 255 128 0" : "")
+              << '\n';
+    for(const auto& t : tris)
+      variant << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << (colors ? " 0.5 0.5 0.5 1" : "") << '\n';
+    variant.close();
+    const Outcome v = run("extract " + p(keyword + ".off") + " --labels " + p(keyword + ".txt"));
+    ASSERT_EQ(v.code, 0) << keyword << ": " << v.err;
+    EXPECT_EQ(slurp(p("off.txt")), slurp(p(keyword + ".txt"))) << keyword;
+  }
   // PLY through the tool's own output: -o out.ply is readable as input
   ASSERT_EQ(run("extract " + off + " -o " + p("out.ply")).code, 0);
   ASSERT_EQ(run("extract " + p("out.ply") + " --labels " + p("ply.txt")).code, 0);

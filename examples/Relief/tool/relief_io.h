@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -56,74 +57,169 @@ inline std::string lower_extension(const std::string& path)
   return ext;
 }
 
-/// CGAL's OFF reader reserves what the header declares before it reads the
-/// data, and converts a face's vertex count to an unsigned integer unchecked.
-/// An ASCII OFF file is therefore checked line by line first: counts that fit
-/// the file, vertex lines with three coordinates, faces of at least three valid
-/// vertex indices. An empty string means CGAL's reader may take it.
+/// CGAL's OFF reader converts what it reads to integers unchecked: a negative
+/// or huge face size or vertex index, a colour out of range, or a header count
+/// that overflows is undefined behaviour, and it reserves what the header
+/// declares. The file is therefore read first with the same stream operations
+/// as CGAL's reader, checking every value it would convert. The ASCII variants
+/// OFF, COFF, NOFF and CNOFF are accepted; texture coordinates (ST),
+/// homogeneous (4) or n-dimensional (n) coordinates and binary OFF are refused.
+/// An empty string means CGAL's reader may take the file.
 inline std::string check_off_file(const std::string& path)
 {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path);
   if(ec || !in)
     return std::string();
-  std::vector<std::string> header;
-  std::string line;
-  auto next_line = [&](std::vector<std::string>& tokens) -> bool {
-    tokens.clear();
-    while(tokens.empty() && std::getline(in, line))
-    {
-      const std::size_t hash = line.find('#');
-      if(hash != std::string::npos)
-        line.resize(hash);
-      std::istringstream words(line);
-      for(std::string w; words >> w;)
-        tokens.push_back(w);
-    }
-    return !tokens.empty();
+  const std::string where = "'" + path + "': ";
+  auto is_alnum = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) != 0; };
+  auto printable = [](std::string w) {
+    for(char& ch : w)
+      if(!std::isprint(static_cast<unsigned char>(ch)))
+        ch = '?';
+    return w;
   };
-  if(!next_line(header))
-    return std::string();
-  const std::string magic = header[0];
-  if(magic != "OFF")
-    return std::string(); // variants (COFF, NOFF, OFF BINARY...) are left to CGAL's reader
-  std::vector<std::string> counts(header.begin() + 1, header.end());
-  if(counts.empty() && !next_line(counts))
-    return "'" + path + "': the OFF header has no vertex and face counts";
-  auto as_count = [](const std::string& w, long long& v) {
-    char* end = nullptr;
-    v = std::strtoll(w.c_str(), &end, 10);
-    return end != w.c_str() && *end == '\0' && v >= 0;
+  auto text = [](double d) {
+    std::ostringstream out;
+    out.precision(17);
+    out << d;
+    return out.str();
   };
-  long long nv = 0, nf = 0;
-  if(counts.size() < 2 || !as_count(counts[0], nv) || !as_count(counts[1], nf))
-    return "'" + path + "': the OFF header's vertex and face counts are not non-negative integers";
-  // a vertex takes at least 6 bytes ("0 0 0\n"), a triangle at least 8 ("3 0 1 2\n")
-  if(6. * double(nv) + 8. * double(nf) > double(size))
-    return "'" + path + "': the header declares " + counts[0] + " vertices and " + counts[1] +
-           " faces, more than the file's " + std::to_string(size) + " bytes can hold";
-  std::vector<std::string> tokens;
-  for(long long i = 0; i < nv; ++i)
+  auto is_index = [](double d, double end) { return d >= 0 && d < end && std::floor(d) == d; };
+
+  // the keyword: after comment lines, one character and the letters and digits after it
+  char c = 0;
+  while((in >> c) && c == '#')
+    in >> CGAL::skip_until_EOL;
+  if(!in)
+    return where + "no OFF header";
+  std::string keyword(1, c);
+  while(keyword.size() < 41 && in.get(c) && is_alnum(c))
+    keyword += c;
+  std::size_t j = 0;
+  const bool textures = keyword.compare(0, 2, "ST") == 0;
+  j += textures ? 2 : 0;
+  const bool colors = j < keyword.size() && keyword[j] == 'C';
+  j += colors ? 1 : 0;
+  const bool normals = j < keyword.size() && keyword[j] == 'N';
+  j += normals ? 1 : 0;
+  const bool homogeneous = j < keyword.size() && keyword[j] == '4';
+  j += homogeneous ? 1 : 0;
+  const bool dimensional = j < keyword.size() && keyword[j] == 'n';
+  j += dimensional ? 1 : 0;
+  if(keyword.size() < 2 || keyword.compare(j, std::string::npos, "OFF") != 0 ||
+     (keyword.size() > 1 && std::isdigit(static_cast<unsigned char>(keyword[1]))))
+    return where + "not an OFF file: its header is '" + printable(keyword) + "'";
+  if(textures || homogeneous || dimensional)
+    return where + "the OFF variant '" + keyword +
+           "' (texture, homogeneous or n-dimensional coordinates) is not read; save the mesh as OFF, PLY, OBJ or STL";
+
+  in >> CGAL::skip_comment_OFF >> c;
+  if(!in)
+    return where + "the OFF header has no vertex and face counts";
+  if(!std::isdigit(static_cast<unsigned char>(c)))
   {
-    if(!next_line(tokens))
-      return "'" + path + "': the file ends after " + std::to_string(i) + " of " + counts[0] + " vertices";
-    if(tokens.size() < 3)
-      return "'" + path + "': vertex " + std::to_string(i) + " has fewer than 3 coordinates";
+    std::string word(1, c);
+    while(word.size() < 41 && in.get(c) && is_alnum(c))
+      word += c;
+    if(word == "BINARY")
+      return where + "binary OFF is not read; save the mesh as ASCII OFF or as PLY";
+    return where + "the OFF header's vertex and face counts are not non-negative integers";
   }
-  for(long long f = 0; f < nf; ++f)
+  in.putback(c);
+  int nv = -1, nf = -1, ne = -1;
+  in >> nv >> nf >> ne;
+  // CGAL doubles the edge count and sizes its halfedge estimate in an int
+  if(!in || nv < 0 || nf < 0 || ne < 0 || ne > (1 << 29))
+    return where + "the OFF header's vertex, face and edge counts are not non-negative integers";
+  // a vertex takes at least 6 bytes ("0 0 0\n"), a triangle at least 8 ("3 0 1 2\n")
+  if(6. * nv + 8. * nf > double(size) || double(nv) + double(nf) > 1e9)
+    return where + "the header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+           " faces, more than the file's " + std::to_string(size) + " bytes can hold";
+
+  // One line as CGAL's scanner reads it: comment lines skipped, the numbers
+  // before any '#' or other word.
+  std::vector<double> entries;
+  std::string line;
+  auto read_line = [&]() {
+    in >> CGAL::skip_comment_OFF;
+    line.clear();
+    std::getline(in, line);
+    const std::size_t hash = line.find('#');
+    if(hash != std::string::npos)
+      line.resize(hash);
+    std::istringstream words(line);
+    entries.clear();
+    for(double d; words >> CGAL::IO::iformat(d);)
+      entries.push_back(d);
+  };
+  // A colour of `count` entries from `first` (CGAL's count of 0 means none).
+  // One entry indexes a colour map; three or four are integers 0..255 or reals 0..1.
+  auto color_problem = [&](std::size_t first, std::size_t count) -> std::string {
+    if(count == 0)
+      return "has no colour, but an earlier one has";
+    if(count != 1 && count != 3 && count != 4)
+      return "has " + std::to_string(count) + " colour components; COFF expects 1, 3 or 4";
+    if(count == 1)
+      return entries[first] >= 0 && entries[first] < 2147483647. ? std::string() : "has a colour index out of range";
+    bool integral = true;
+    for(std::size_t k = first; k < first + 3; ++k)
+      integral = integral && std::floor(entries[k]) == entries[k];
+    for(std::size_t k = first; k < first + 3; ++k)
+      if(!(entries[k] >= 0 && entries[k] <= (integral ? 255. : 1.)))
+        return "has a colour component " + text(entries[k]) + " outside " + (integral ? "0..255" : "0..1");
+    return std::string();
+  };
+
+  const std::size_t normal_entries = normals ? 3 : 0;
+  bool has_vertex_colors = false;
+  for(int i = 0; i < nv; ++i)
   {
-    if(!next_line(tokens))
-      return "'" + path + "': the file ends after " + std::to_string(f) + " of " + counts[1] + " faces";
-    long long k = 0;
-    if(!as_count(tokens[0], k) || k < 3 || k > nv || std::size_t(k) + 1 > tokens.size())
-      return "'" + path + "': face " + std::to_string(f) + " does not list at least 3 vertex indices";
-    for(long long j = 1; j <= k; ++j)
+    read_line();
+    if(entries.empty() && !in)
+      return where + "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices";
+    if(entries.size() < 3 + normal_entries)
+      return where + "vertex " + std::to_string(i) + " has fewer than " + std::to_string(3 + normal_entries) +
+             (normals ? " numbers (a point and a normal)" : " coordinates");
+    if(colors)
     {
-      long long v = 0;
-      if(!as_count(tokens[std::size_t(j)], v) || v >= nv)
-        return "'" + path + "': face " + std::to_string(f) + " refers to vertex " + tokens[std::size_t(j)] +
-               ", but there are " + counts[0] + " vertices";
+      const std::size_t color_entries = entries.size() - 3 - normal_entries;
+      has_vertex_colors = has_vertex_colors || color_entries != 0; // as in CGAL, once set it stays
+      if(has_vertex_colors)
+      {
+        const std::string problem = color_problem(3 + normal_entries, color_entries);
+        if(!problem.empty())
+          return where + "vertex " + std::to_string(i) + " " + problem;
+      }
+    }
+    if(!in.good())
+      return std::string(); // CGAL stops here and reports the failure
+  }
+  bool has_face_colors = false;
+  for(int f = 0; f < nf; ++f)
+  {
+    read_line();
+    if(entries.empty() && !in)
+      return where + "the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces";
+    if(entries.empty() || !(entries[0] >= 3) || std::floor(entries[0]) != entries[0] ||
+       entries[0] + 1 > double(entries.size()))
+      return where + "face " + std::to_string(f) + " does not list at least 3 vertex indices";
+    const std::size_t k = std::size_t(entries[0]);
+    for(std::size_t v = 1; v <= k; ++v)
+      if(!is_index(entries[v], nv))
+        return where + "face " + std::to_string(f) + " refers to vertex " + text(entries[v]) + ", but there are " +
+               std::to_string(nv) + " vertices";
+    if(colors)
+    {
+      const std::size_t color_entries = entries.size() - (k + 1);
+      has_face_colors = has_face_colors || color_entries != 0;
+      if(has_face_colors)
+      {
+        const std::string problem = color_problem(k + 1, color_entries);
+        if(!problem.empty())
+          return where + "face " + std::to_string(f) + " " + problem;
+      }
     }
   }
   return std::string();

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Writes the seed corpus of the fuzzer: small generated reliefs in each format,
-// each file prefixed by the byte that selects its format in the harness.
+// each file prefixed by the byte that selects its format in the harness. The
+// OFF seeds take turns through the variants the reader accepts (OFF, COFF with
+// colours on vertices and faces, NOFF, CNOFF), so the fuzzer starts from each.
 //   make_fuzz_corpus DIR
 
 #include "synthetic/synthetic_relief.h"
@@ -35,14 +37,16 @@ int main(int argc, char** argv)
       std::ostringstream off, obj, ply, stl;
       for(std::ostringstream* s : {&off, &obj, &ply, &stl})
         *s << std::setprecision(6);
-      off << "OFF\n" << m.number_of_vertices() << ' ' << m.number_of_faces() << " 0\n";
+      const bool colors = count % 2 == 1, normals = count % 4 >= 2;
+      off << (colors ? "C" : "") << (normals ? "N" : "") << "OFF" << (count % 3 == 0 ? " " : "\n")
+          << m.number_of_vertices() << ' ' << m.number_of_faces() << " 0\n";
       ply << "ply\nformat ascii 1.0\nelement vertex " << m.number_of_vertices()
           << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << m.number_of_faces()
           << "\nproperty list uchar int vertex_indices\nend_header\n";
       for(auto v : m.vertices())
       {
         const auto& p = m.point(v);
-        off << p << '\n';
+        off << p << (normals ? " 0 0 1" : "") << (colors ? " 200 120 40" : "") << '\n';
         obj << "v " << p << '\n';
         ply << p << '\n';
       }
@@ -60,7 +64,7 @@ int main(int argc, char** argv)
           obj << ' ' << std::size_t(v) + 1;
           stl << "vertex " << m.point(v) << '\n';
         }
-        off << '\n';
+        off << (colors ? " 0.5 0.25 1 1\n" : "\n");
         ply << '\n';
         obj << '\n';
         stl << "endloop\nendfacet\n";
