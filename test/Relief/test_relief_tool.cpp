@@ -267,14 +267,18 @@ TEST_F(Tool, BadInputsExitWithCode2AndNoOutput)
   }
 }
 
-// CGAL 5.5.1's OFF reader converts these values unchecked (undefined behaviour
-// there, found by the fuzzer): each is refused before it, and says why.
-TEST_F(Tool, OffValuesCgalWouldConvertUncheckedAreRefused)
+// CGAL 5.5.1's OFF and PLY readers convert these values unchecked (undefined
+// behaviour there, or an allocation of gigabytes; found by the fuzzer): each is
+// refused before them, and says why.
+TEST_F(Tool, ValuesCgalWouldConvertUncheckedAreRefused)
 {
   auto write = [&](const std::string& name, const std::string& text) {
     std::ofstream(p(name), std::ios::binary) << text;
     return p(name);
   };
+  const std::string ply_triangle = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                   "property float z\nelement face 1\n";
+  const std::string ply_points = "0 0 0\n1 0 0\n0 1 0\n";
   const std::vector<std::pair<std::string, std::string> > bad = {
     {write("face_size.off", "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n"), "face 0 does not list"},
     {write("keyword_dash.off", "OFF-3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n"), "face 0 does not list"},
@@ -292,6 +296,21 @@ TEST_F(Tool, OffValuesCgalWouldConvertUncheckedAreRefused)
     {write("homogeneous.off", "4OFF\n3 1 0\n0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n"), "variant '4OFF'"},
     {write("binary.off", std::string("OFF BINARY\n\0\0\0\3", 15)), "binary OFF"},
     {write("skeleton.off", "SKEL\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "not an OFF file"},
+    // CGAL's PLY reader sizes a list from its count before reading it
+    {write("list_count.ply", ply_triangle + "property list int int vertex_indices\nend_header\n" + ply_points +
+                               "2000000000 0 1 2\n"),
+     "declares a list of 2000000000 entries"},
+    {write("list_negative.ply", ply_triangle + "property list int int vertex_indices\nend_header\n" + ply_points +
+                                  "-5 0 1 2\n"),
+     "declares a list of -5 entries"},
+    {write("list_binary.ply", std::string("ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
+                                          "property float y\nproperty float z\nelement face 1\n"
+                                          "property list uint int vertex_indices\nend_header\n\xff\xff\xff\x7f", 172)),
+     "declares a list of 2147483647 entries"},
+    {write("list_real.ply", ply_triangle + "property list float int vertex_indices\nend_header\n" + ply_points +
+                              "3 0 1 2\n"),
+     "counted by a real number"},
+    {write("items.ply", "ply\nformat ascii 1.0\nelement foo 100000000000\nend_header\n"), "100000000000 foo items"},
   };
   for(const auto& [in, reason] : bad)
   {
@@ -434,6 +453,19 @@ TEST_F(Tool, ReadsEveryFormat)
     ASSERT_EQ(v.code, 0) << keyword << ": " << v.err;
     EXPECT_EQ(slurp(p("off.txt")), slurp(p(keyword + ".txt"))) << keyword;
   }
+  // PLY with lists counted by 32-bit integers, which the reader walks before CGAL's
+  {
+    std::ofstream ply(p("int_counts.ply"));
+    ply.precision(17);
+    ply << "ply\nformat ascii 1.0\nelement vertex " << nv << "\nproperty double x\nproperty double y\n"
+        << "property double z\nelement face " << nf << "\nproperty list int int vertex_indices\nend_header\n";
+    for(const auto& q : pts)
+      ply << q[0] << ' ' << q[1] << ' ' << q[2] << '\n';
+    for(const auto& t : tris)
+      ply << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  }
+  ASSERT_EQ(run("extract " + p("int_counts.ply") + " --labels " + p("int_counts.txt")).code, 0);
+  EXPECT_EQ(slurp(p("off.txt")), slurp(p("int_counts.txt")));
   // PLY through the tool's own output: -o out.ply is readable as input
   ASSERT_EQ(run("extract " + off + " -o " + p("out.ply")).code, 0);
   ASSERT_EQ(run("extract " + p("out.ply") + " --labels " + p("ply.txt")).code, 0);

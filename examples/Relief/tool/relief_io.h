@@ -20,6 +20,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -225,10 +226,30 @@ inline std::string check_off_file(const std::string& path)
   return std::string();
 }
 
-/// CGAL's PLY reader trusts the header: a property before any element, or
-/// vertex coordinates that are not `float` or `double`, make it dereference
-/// invalid memory. The header is therefore checked against the PLY grammar first.
-inline std::string check_ply_header(const std::string& path)
+/// What the header of a PLY file declares: its format, where its body starts,
+/// and each element's count and properties (a list's count type, or "").
+struct Ply_layout
+{
+  struct Property
+  {
+    std::string count_type, type;
+  };
+  struct Element
+  {
+    std::string name;
+    unsigned long long count = 0;
+    std::vector<Property> properties;
+  };
+  std::string format;
+  std::streamoff body = 0;
+  std::vector<Element> elements;
+};
+
+/// CGAL's PLY reader trusts the header: a property before any element, vertex
+/// coordinates that are not `float` or `double`, or a list counted by a real
+/// number make it dereference invalid memory or convert unchecked. The header
+/// is therefore checked against the PLY grammar first, into `layout`.
+inline std::string check_ply_header(const std::string& path, Ply_layout& layout)
 {
   static const char* scalar_types[] = {"char",   "uchar",  "short",   "ushort",  "int",    "uint",
                                        "float",  "double", "int8",    "uint8",   "int16",  "uint16",
@@ -242,13 +263,15 @@ inline std::string check_ply_header(const std::string& path)
   auto is_count = [](const std::string& t) {
     return !t.empty() && t.size() < 19 && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
   };
+  auto is_real = [](const std::string& t) {
+    return t == "float" || t == "double" || t == "float32" || t == "float64";
+  };
   const std::string bad = "'" + path + "': malformed PLY header: ";
   std::ifstream in(path, std::ios::binary);
   std::string line;
   if(!std::getline(in, line) || line.substr(0, 3) != "ply")
     return bad + "the first line is not 'ply'";
-  bool has_format = false, in_element = false;
-  std::string element;
+  bool has_format = false;
   for(int count = 0; count < 100000 && std::getline(in, line); ++count)
   {
     std::istringstream words(line);
@@ -258,34 +281,51 @@ inline std::string check_ply_header(const std::string& path)
     if(w.empty() || w[0] == "comment" || w[0] == "obj_info")
       continue;
     if(w[0] == "end_header")
-      return has_format ? std::string() : bad + "no format line";
+    {
+      layout.body = in.tellg();
+      if(!has_format)
+        return bad + "no format line";
+      // every item takes a byte at least (CGAL's reader loops over the items of
+      // an element without properties too)
+      std::error_code ec;
+      const auto size = std::filesystem::file_size(path, ec);
+      for(const auto& e : layout.elements)
+        if(!ec && e.count > size)
+          return "'" + path + "': the header declares " + std::to_string(e.count) + " " + e.name +
+                 " items, more than the file's " + std::to_string(size) + " bytes can hold";
+      return std::string();
+    }
     if(w[0] == "format")
     {
       if(w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
         return bad + "unknown format line '" + line + "'";
       has_format = true;
+      layout.format = w[1];
     }
     else if(w[0] == "element")
     {
       if(w.size() != 3 || !is_count(w[2]))
         return bad + "element line '" + line + "' needs a name and a count";
-      element = w[1];
-      in_element = true;
+      layout.elements.push_back({w[1], std::stoull(w[2]), {}});
     }
     else if(w[0] == "property")
     {
-      if(!in_element)
+      if(layout.elements.empty())
         return bad + "a property comes before any element";
+      const std::string& element = layout.elements.back().name;
       if(w.size() == 5 && w[1] == "list")
       {
         if(!is_scalar(w[2]) || !is_scalar(w[3]))
           return bad + "unknown list types in '" + line + "'";
+        if(is_real(w[2]))
+          return bad + "a list is counted by a real number in '" + line + "'";
+        layout.elements.back().properties.push_back({w[2], w[3]});
       }
       else if(w.size() == 3 && is_scalar(w[1]))
       {
-        if(element == "vertex" && (w[2] == "x" || w[2] == "y" || w[2] == "z") && w[1] != "float" &&
-           w[1] != "double" && w[1] != "float32" && w[1] != "float64")
+        if(element == "vertex" && (w[2] == "x" || w[2] == "y" || w[2] == "z") && !is_real(w[1]))
           return "'" + path + "': vertex coordinate '" + w[2] + "' has type '" + w[1] + "'; expected float or double";
+        layout.elements.back().properties.push_back({std::string(), w[1]});
       }
       else
         return bad + "property line '" + line + "'";
@@ -294,6 +334,112 @@ inline std::string check_ply_header(const std::string& path)
       return bad + "unexpected line '" + line.substr(0, 40) + "'";
   }
   return bad + "no end_header line";
+}
+
+/// CGAL's PLY reader sizes a list from its count before it reads the entries:
+/// a 32-bit count of a few billion allocates gigabytes, and a binary file that
+/// ends inside a count leaves it undefined. When a list is counted by a 32-bit
+/// integer, the body is therefore walked first as CGAL's reader reads it, and
+/// a count larger than the rest of the file can hold is refused. Narrower
+/// counts are bounded by their type and need no walk.
+inline std::string check_ply_lists(const std::string& path, const Ply_layout& layout)
+{
+  auto is_wide = [](const std::string& t) { return t == "int" || t == "int32" || t == "uint" || t == "uint32"; };
+  bool wide = false;
+  for(const auto& e : layout.elements)
+    for(const auto& p : e.properties)
+      wide = wide || is_wide(p.count_type);
+  if(!wide)
+    return std::string();
+  std::error_code ec;
+  const auto size = std::streamoff(std::filesystem::file_size(path, ec));
+  std::ifstream in(path, std::ios::binary);
+  if(ec || !in.seekg(layout.body))
+    return std::string();
+  const bool ascii = layout.format == "ascii";
+  const bool swap = layout.format == "binary_big_endian";
+  auto bytes = [](const std::string& t) -> std::streamsize {
+    if(t == "char" || t == "uchar" || t == "int8" || t == "uint8")
+      return 1;
+    if(t == "short" || t == "ushort" || t == "int16" || t == "uint16")
+      return 2;
+    return (t == "double" || t == "float64") ? 8 : 4;
+  };
+  auto is_signed = [](const std::string& t) { return t == "char" || t == "int8" || t == "short" || t == "int16" ||
+                                                      t == "int" || t == "int32"; };
+  // One value of type `t`, read as CGAL's reader reads it; false where it stops.
+  auto read = [&](const std::string& t, double& value) -> bool {
+    if(ascii)
+    {
+      auto get = [&](auto v) {
+        const bool ok = bool(in >> v);
+        value = double(v);
+        return ok;
+      };
+      if(bytes(t) <= 2) // CGAL reads bytes as short or unsigned short too
+        return is_signed(t) ? get(short(0)) : get((unsigned short)0);
+      if(t == "int" || t == "int32")
+        return get(std::int32_t(0));
+      if(t == "uint" || t == "uint32")
+        return get(std::uint32_t(0));
+      if(bytes(t) == 4)
+      {
+        float v = 0.f;
+        const bool ok = bool(in >> CGAL::IO::iformat(v));
+        value = v;
+        return ok;
+      }
+      double v = 0.;
+      const bool ok = bool(in >> CGAL::IO::iformat(v));
+      value = v;
+      return ok;
+    }
+    // binary: only counts are decoded, all of them integers of up to 4 bytes
+    unsigned char b[4] = {0, 0, 0, 0};
+    const std::streamsize n = bytes(t);
+    if(!in.read(reinterpret_cast<char*>(b), n))
+      return false;
+    if(swap)
+      std::reverse(b, b + n);
+    std::uint64_t u = 0;
+    for(std::streamsize k = n; k-- > 0;)
+      u = (u << 8) | b[k];
+    const std::uint64_t range = std::uint64_t(1) << (8 * n);
+    value = (is_signed(t) && u >= range / 2) ? double(u) - double(range) : double(u);
+    return true;
+  };
+  for(const auto& e : layout.elements)
+    for(unsigned long long item = 0; item < e.count; ++item)
+      for(const auto& p : e.properties)
+      {
+        double count = 1.;
+        if(!p.count_type.empty() && !read(p.count_type, count))
+          return std::string(); // CGAL stops here and reports the failure
+        if(!p.count_type.empty() && is_wide(p.count_type))
+        {
+          const std::streamoff left = size - std::streamoff(in.tellg());
+          // CGAL converts the count to an unsigned size: a negative one is huge
+          const double room = ascii ? double(left + 1) / 2. : double(left) / double(bytes(p.type));
+          if(count < 0 || count > room)
+            return "'" + path + "': " + e.name + " " + std::to_string(item) + " declares a list of " +
+                   std::to_string(static_cast<long long>(count)) + " entries" +
+                   (count < 0 ? std::string() : ", more than the rest of the file holds");
+        }
+        if(count < 0)
+          return std::string(); // a narrow negative count: CGAL's reader throws, which is reported
+        if(!ascii)
+        {
+          const std::streamsize skip = std::streamsize(count) * bytes(p.type);
+          if(!in.ignore(skip) || in.gcount() != skip)
+            return std::string();
+          continue;
+        }
+        double ignored = 0.;
+        for(double k = 0; k < count; ++k)
+          if(!read(p.type, ignored))
+            return std::string();
+      }
+  return std::string();
 }
 
 /// Reads OFF, OBJ, PLY or STL. Returns an empty string on success, or a one-line reason.
@@ -322,7 +468,10 @@ inline std::string read_input_mesh(const std::string& path, Input_mesh& in)
   }
   if(ext == ".ply")
   {
-    const std::string header_problem = check_ply_header(path);
+    Ply_layout layout;
+    std::string header_problem = check_ply_header(path, layout);
+    if(header_problem.empty())
+      header_problem = check_ply_lists(path, layout);
     if(!header_problem.empty())
       return header_problem;
   }
