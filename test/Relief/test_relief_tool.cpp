@@ -336,6 +336,14 @@ TEST_F(Tool, SizesBeyondDoublePrecisionAreRefused)
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err; // one line
     EXPECT_FALSE(fs::exists(p("l.txt"))) << side;
   }
+  // one vertex far away, on faces whose squared areas are finite: the squared
+  // extent squared overflows (found by the fuzzer: every height came out NaN)
+  const std::string far = p("far_vertex.off");
+  std::ofstream(far) << "OFF\n5 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n1e100 0 0\n3 0 1 2\n3 0 2 3\n3 1 4 2\n";
+  const Outcome r = run("extract " + far + " --labels " + p("l.txt"));
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("scale the mesh down"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(p("l.txt")));
 }
 
 TEST_F(Tool, ClosedMeshIsAnchoredOnItsBackground)

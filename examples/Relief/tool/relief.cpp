@@ -403,16 +403,19 @@ int run_extract(int argc, char** argv)
     });
   if(!o.report.empty())
     jobs.emplace_back(o.report, [&](std::ostream& s) {
+      // JSON has no NaN or infinity: such a number is written as null
+      auto num = [](double x) {
+        std::ostringstream text;
+        text << std::setprecision(10) << x;
+        return std::isfinite(x) ? text.str() : std::string("null");
+      };
       s << std::setprecision(10) << "{\n"
         << "  \"input\": \"" << json_escape(o.input) << "\",\n"
         << "  \"vertices\": " << nv << ",\n"
         << "  \"faces\": " << mesh.number_of_faces() << ",\n"
         << "  \"orientation\": \"" << (lowered ? "lowered" : "raised") << "\",\n";
-      if(std::isfinite(result.threshold))
-        s << "  \"threshold\": " << result.threshold << ",\n";
-      else
-        s << "  \"threshold\": null,\n";
-      s << "  \"threshold_from_user\": " << (result.threshold_from_user ? "true" : "false") << ",\n"
+      s << "  \"threshold\": " << num(result.threshold) << ",\n"
+        << "  \"threshold_from_user\": " << (result.threshold_from_user ? "true" : "false") << ",\n"
         << "  \"relief_vertices\": " << result.number_of_relief_vertices << ",\n"
         << "  \"relief_found\": " << (result.number_of_relief_vertices > 0 ? "true" : "false") << ",\n"
         << "  \"confidence\": \"" << (result.confidence == CGAL::Relief::Extraction_confidence::low ? "low" : "high")
@@ -421,8 +424,8 @@ int run_extract(int argc, char** argv)
       for(std::size_t k = 0; k < result.warnings.size(); ++k)
         s << (k ? ", " : "") << '"' << json_escape(result.warnings[k]) << '"';
       s << "],\n"
-        << "  \"detail_scale\": " << result.detail_scale << ",\n"
-        << "  \"smoothing_scale\": " << result.smoothing_scale << ",\n"
+        << "  \"detail_scale\": " << num(result.detail_scale) << ",\n"
+        << "  \"smoothing_scale\": " << num(result.smoothing_scale) << ",\n"
         << "  \"anchoring\": \"" << (result.anchored_on_background_patch ? "background patch" : "boundary") << "\",\n"
         << "  \"region_of_interest\": " << (has_roi ? "true" : "false") << ",\n"
         << "  \"components\": [";
@@ -430,17 +433,17 @@ int run_extract(int argc, char** argv)
       {
         const auto& c = result.components[k];
         s << (k ? ",\n    " : "\n    ") << "{\"id\": " << c.id << ", \"vertices\": " << c.number_of_vertices
-          << ", \"area\": " << c.area << ", \"max_height\": " << c.max_height << ", \"bbox\": [" << c.bbox_min.x()
-          << ", " << c.bbox_min.y() << ", " << c.bbox_min.z() << ", " << c.bbox_max.x() << ", " << c.bbox_max.y()
-          << ", " << c.bbox_max.z() << "], \"touches_boundary\": " << (c.touches_boundary ? "true" : "false") << "}";
+          << ", \"area\": " << num(c.area) << ", \"max_height\": " << num(c.max_height) << ", \"bbox\": [" << num(c.bbox_min.x())
+          << ", " << num(c.bbox_min.y()) << ", " << num(c.bbox_min.z()) << ", " << num(c.bbox_max.x()) << ", " << num(c.bbox_max.y())
+          << ", " << num(c.bbox_max.z()) << "], \"touches_boundary\": " << (c.touches_boundary ? "true" : "false") << "}";
       }
       s << (result.components.empty() ? "" : "\n  ") << "],\n"
-        << "  \"max_relief_height\": " << hmax << ",\n"
+        << "  \"max_relief_height\": " << num(hmax) << ",\n"
         << "  \"refinement_rounds\": " << result.refinement_rounds << ",\n"
-        << "  \"mixture\": {\"background\": {\"weight\": " << result.mixture.background_weight
-        << ", \"mean\": " << result.mixture.background_mean << ", \"sigma\": " << result.mixture.background_sigma
-        << "}, \"relief\": {\"weight\": " << result.mixture.relief_weight << ", \"mean\": " << result.mixture.relief_mean
-        << ", \"sigma\": " << result.mixture.relief_sigma << "}},\n"
+        << "  \"mixture\": {\"background\": {\"weight\": " << num(result.mixture.background_weight)
+        << ", \"mean\": " << num(result.mixture.background_mean) << ", \"sigma\": " << num(result.mixture.background_sigma)
+        << "}, \"relief\": {\"weight\": " << num(result.mixture.relief_weight) << ", \"mean\": " << num(result.mixture.relief_mean)
+        << ", \"sigma\": " << num(result.mixture.relief_sigma) << "}},\n"
         << "  \"seconds\": {\"remove_detail\": " << result.times.remove_detail
         << ", \"smooth_normals\": " << result.times.smooth_normals
         << ", \"reconstruct_base\": " << result.times.reconstruct_base

@@ -11,6 +11,8 @@
 #include <CGAL/Relief/smooth_normals.h>
 #include <CGAL/Relief/internal/extraction_pipeline.h>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -226,6 +228,15 @@ Extraction_result<TriangleMesh> extract_relief(const TriangleMesh& tmesh,
   {
     result.success = false;
     result.message = out.status.reason;
+    return result;
+  }
+  const auto finite = [](const internal::Vec3& p) { return p.allFinite(); };
+  if(!std::all_of(out.heights.begin(), out.heights.end(), [](double h) { return std::isfinite(h); }) ||
+     !std::all_of(out.base.begin(), out.base.end(), finite))
+  {
+    result.success = false;
+    result.message = "numerical trouble: some heights or base points are not finite (the mesh's extent and "
+                     "edge lengths are too far apart for double precision?)";
     return result;
   }
   internal::fill_segmentation_result(out.segmentation, result);

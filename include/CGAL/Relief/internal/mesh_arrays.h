@@ -263,6 +263,20 @@ Mesh_arrays make_mesh_arrays(const Graph& g, VertexPointMap vpm, const Vertex_nu
     throw std::invalid_argument(has_cross_product ? "the coordinates are too small for double precision: every "
                                                     "face's squared area vanishes (scale the mesh up)"
                                                   : "every face has zero area");
+  // The extent enters squared again too (squared heights and distances summed
+  // and squared): one vertex 1e123 away from faces of unit size turned every
+  // height into NaN although each face's squared area was finite.
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for(const auto& t : m.faces)
+    for(std::size_t v : t)
+    {
+      lo = lo.cwiseMin(m.points[v]);
+      hi = hi.cwiseMax(m.points[v]);
+    }
+  const double squared_extent = (hi - lo).squaredNorm();
+  if(!m.faces.empty() && !std::isfinite(squared_extent * squared_extent))
+    throw std::invalid_argument("the coordinates are too large for double precision: the bounding box's squared "
+                                "diagonal squared overflows (scale the mesh down)");
   return m;
 }
 
