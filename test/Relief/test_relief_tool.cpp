@@ -307,6 +307,9 @@ TEST_F(Tool, ValuesCgalWouldConvertUncheckedAreRefused)
                                           "property float y\nproperty float z\nelement face 1\n"
                                           "property list uint int vertex_indices\nend_header\n\xff\xff\xff\x7f", 172)),
      "declares a list of 2147483647 entries"},
+    {write("list_byte.ply", ply_triangle + "property list char int vertex_indices\nend_header\n" + ply_points +
+                              "-5 0 1 2\n"),
+     "declares a list of -5 entries"},
     {write("list_real.ply", ply_triangle + "property list float int vertex_indices\nend_header\n" + ply_points +
                               "3 0 1 2\n"),
      "counted by a real number"},

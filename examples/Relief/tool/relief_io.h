@@ -337,19 +337,23 @@ inline std::string check_ply_header(const std::string& path, Ply_layout& layout)
 }
 
 /// CGAL's PLY reader sizes a list from its count before it reads the entries:
-/// a 32-bit count of a few billion allocates gigabytes, and a binary file that
-/// ends inside a count leaves it undefined. When a list is counted by a 32-bit
-/// integer, the body is therefore walked first as CGAL's reader reads it, and
-/// a count larger than the rest of the file can hold is refused. Narrower
-/// counts are bounded by their type and need no walk.
+/// a 32-bit count of a few billion allocates gigabytes, a negative one turns
+/// into a huge size, and a binary file that ends inside a count leaves it
+/// undefined. When a list is counted by a 32-bit or a signed integer, the body
+/// is therefore walked first as CGAL's reader reads it, and a negative count or
+/// one larger than the rest of the file can hold is refused. Unsigned 8- and
+/// 16-bit counts (the usual `list uchar int`) are bounded by their type and
+/// need no walk.
 inline std::string check_ply_lists(const std::string& path, const Ply_layout& layout)
 {
-  auto is_wide = [](const std::string& t) { return t == "int" || t == "int32" || t == "uint" || t == "uint32"; };
-  bool wide = false;
+  auto is_checked = [](const std::string& t) {
+    return !t.empty() && t != "uchar" && t != "uint8" && t != "ushort" && t != "uint16";
+  };
+  bool walk = false;
   for(const auto& e : layout.elements)
     for(const auto& p : e.properties)
-      wide = wide || is_wide(p.count_type);
-  if(!wide)
+      walk = walk || is_checked(p.count_type);
+  if(!walk)
     return std::string();
   std::error_code ec;
   const auto size = std::streamoff(std::filesystem::file_size(path, ec));
@@ -415,7 +419,7 @@ inline std::string check_ply_lists(const std::string& path, const Ply_layout& la
         double count = 1.;
         if(!p.count_type.empty() && !read(p.count_type, count))
           return std::string(); // CGAL stops here and reports the failure
-        if(!p.count_type.empty() && is_wide(p.count_type))
+        if(is_checked(p.count_type))
         {
           const std::streamoff left = size - std::streamoff(in.tellg());
           // CGAL converts the count to an unsigned size: a negative one is huge
@@ -425,8 +429,6 @@ inline std::string check_ply_lists(const std::string& path, const Ply_layout& la
                    std::to_string(static_cast<long long>(count)) + " entries" +
                    (count < 0 ? std::string() : ", more than the rest of the file holds");
         }
-        if(count < 0)
-          return std::string(); // a narrow negative count: CGAL's reader throws, which is reported
         if(!ascii)
         {
           const std::streamsize skip = std::streamsize(count) * bytes(p.type);
