@@ -483,6 +483,55 @@ TEST_F(Tool, ReadsEveryFormat)
   EXPECT_EQ(slurp(p("off.txt")), slurp(p("ply.txt")));
 }
 
+// Polygons are triangulated over their own corners, inside their outline: an
+// L-shaped hexagon gives 4 triangles of total area 3 (an ear across its reflex
+// corner would add area). A pentagon with two corners at one point (found by
+// the fuzzer to make CGAL's default triangulation write out of bounds) is
+// refused or triangulated, and a polygon of 101 corners is refused.
+TEST_F(Tool, PolygonsAreTriangulatedWithinTheirOutline)
+{
+  std::ofstream(p("L.obj")) << "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n";
+  const Outcome r = run("extract " + p("L.obj") + " --base " + p("base.off"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("polygonal faces were triangulated"), std::string::npos) << r.err;
+  std::istringstream base(slurp(p("base.off")));
+  std::string magic;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  base >> magic >> nv >> nf >> ne;
+  ASSERT_EQ(nv, 6u);
+  ASSERT_EQ(nf, 4u);
+  std::vector<std::array<double, 3> > q(nv);
+  for(auto& c : q)
+    base >> c[0] >> c[1] >> c[2];
+  double area = 0.;
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    std::size_t k, a, b, c;
+    base >> k >> a >> b >> c;
+    ASSERT_EQ(k, 3u);
+    area += 0.5 * std::abs((q[b][0] - q[a][0]) * (q[c][1] - q[a][1]) - (q[c][0] - q[a][0]) * (q[b][1] - q[a][1]));
+  }
+  EXPECT_NEAR(area, 3., 1e-12);
+
+  std::ofstream(p("pinched.obj")) << "v 0.325725 -0.790098 0\nv 0.777778 -0 0\nv 0.777778 -0 0\nv -1 -0.627947 0\n"
+                                     "v 1 -0.777778 0\nf 1 2 3 4 5\n";
+  const Outcome pinched = run("extract " + p("pinched.obj") + " --labels " + p("pinched.txt"));
+  EXPECT_TRUE(pinched.code == 0 || pinched.code == 2) << pinched.err;
+
+  std::ofstream big(p("big.obj"));
+  for(int i = 0; i < 101; ++i)
+    big << "v " << std::cos(0.0622 * i) << ' ' << std::sin(0.0622 * i) << " 0\n";
+  big << 'f';
+  for(int i = 1; i <= 101; ++i)
+    big << ' ' << i;
+  big << '\n';
+  big.close();
+  const Outcome refused = run("extract " + p("big.obj") + " --labels " + p("l.txt"));
+  EXPECT_EQ(refused.code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("101 corners"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(p("l.txt")));
+}
+
 TEST_F(Tool, FailureKeepsAnExistingOutputFile)
 {
   std::ofstream(p("labels.txt")) << "old\n";

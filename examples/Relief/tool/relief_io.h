@@ -532,10 +532,21 @@ inline std::string read_input_mesh(const std::string& path, Input_mesh& in)
   if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
     return "'" + path + "' is not a manifold, consistently oriented surface "
            "(non-manifold edges or vertices, or faces with repeated vertices); repair it first";
+  // Polygons are triangulated by hole filling over their own corners, which
+  // always gives a consistent triangulation: CGAL 5.5.1's default, a constrained
+  // Delaunay triangulation of the projected polygon, writes out of bounds on some
+  // self-intersecting polygons. Hole filling costs the cube of a polygon's
+  // corner count (and its square in memory), hence the bound.
+  constexpr std::size_t largest_polygon = 100;
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    if(polygons[f].size() > largest_polygon)
+      return "'" + path + "': face " + std::to_string(f) + " has " + std::to_string(polygons[f].size()) +
+             " corners; polygons of more than " + std::to_string(largest_polygon) +
+             " are not triangulated here: triangulate the mesh first";
   PMP::polygon_soup_to_polygon_mesh(points, polygons, in.mesh);
   if(!CGAL::is_triangle_mesh(in.mesh))
   {
-    if(!PMP::triangulate_faces(in.mesh))
+    if(!PMP::triangulate_faces(in.mesh, CGAL::parameters::use_delaunay_triangulation(false)))
       return "'" + path + "': a polygonal face could not be triangulated";
     in.triangulated = true;
   }
