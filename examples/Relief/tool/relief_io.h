@@ -498,10 +498,20 @@ inline std::string read_input_mesh(const std::string& path, Input_mesh& in)
     if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
       return "'" + path + "': vertex " + std::to_string(i) + " has a coordinate that is not finite";
   }
+  // Polygons are triangulated by hole filling over their own corners, which
+  // always gives a consistent triangulation: CGAL 5.5.1's default, a constrained
+  // Delaunay triangulation of the projected polygon, writes out of bounds on some
+  // self-intersecting polygons. Hole filling costs the cube of a polygon's
+  // corner count (and its square in memory), hence the bound.
+  constexpr std::size_t largest_polygon = 100;
   for(std::size_t f = 0; f < polygons.size(); ++f)
   {
     if(polygons[f].size() < 3)
       return "'" + path + "': face " + std::to_string(f) + " has fewer than 3 vertices";
+    if(polygons[f].size() > largest_polygon)
+      return "'" + path + "': face " + std::to_string(f) + " has " + std::to_string(polygons[f].size()) +
+             " corners; polygons of more than " + std::to_string(largest_polygon) +
+             " are not triangulated here: triangulate the mesh first";
     for(std::size_t v : polygons[f])
       if(v >= points.size())
         return "'" + path + "': face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
@@ -532,17 +542,6 @@ inline std::string read_input_mesh(const std::string& path, Input_mesh& in)
   if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
     return "'" + path + "' is not a manifold, consistently oriented surface "
            "(non-manifold edges or vertices, or faces with repeated vertices); repair it first";
-  // Polygons are triangulated by hole filling over their own corners, which
-  // always gives a consistent triangulation: CGAL 5.5.1's default, a constrained
-  // Delaunay triangulation of the projected polygon, writes out of bounds on some
-  // self-intersecting polygons. Hole filling costs the cube of a polygon's
-  // corner count (and its square in memory), hence the bound.
-  constexpr std::size_t largest_polygon = 100;
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-    if(polygons[f].size() > largest_polygon)
-      return "'" + path + "': face " + std::to_string(f) + " has " + std::to_string(polygons[f].size()) +
-             " corners; polygons of more than " + std::to_string(largest_polygon) +
-             " are not triangulated here: triangulate the mesh first";
   PMP::polygon_soup_to_polygon_mesh(points, polygons, in.mesh);
   if(!CGAL::is_triangle_mesh(in.mesh))
   {
