@@ -17,7 +17,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -60,6 +59,38 @@ protected:
   {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+
+  /// The points and faces of an OFF file without colours or normals; a face's
+  /// first entry is its corner count, as in the file.
+  struct Off_contents
+  {
+    std::vector<std::array<double, 3> > points;
+    std::vector<std::vector<std::size_t> > faces;
+  };
+  static Off_contents read_off(const std::string& path)
+  {
+    std::ifstream in(path);
+    std::string magic;
+    std::size_t nv = 0, nf = 0, ne = 0;
+    in >> magic >> nv >> nf >> ne;
+    EXPECT_EQ(magic, "OFF") << path;
+    Off_contents off;
+    off.points.resize(nv);
+    for(auto& q : off.points)
+      in >> q[0] >> q[1] >> q[2];
+    off.faces.resize(nf);
+    for(auto& f : off.faces)
+    {
+      std::size_t k = 0;
+      in >> k;
+      f.resize(k + 1, 0);
+      f[0] = k;
+      for(std::size_t i = 1; i <= k; ++i)
+        in >> f[i];
+    }
+    EXPECT_FALSE(in.fail()) << path << " is shorter than its header says";
+    return off;
   }
 
   static std::vector<std::string> lines(const std::string& path)
@@ -121,22 +152,10 @@ TEST_F(Tool, ExtractWritesEveryOutputInInputOrder)
   EXPECT_GT(lowest_relief, 0.);
   EXPECT_GT(lowest_relief, highest_background);
 
-  const std::string base = slurp(p("base.off"));
-  std::istringstream bs(base);
-  std::string magic;
-  std::size_t nv = 0, nf = 0;
-  bs >> magic >> nv >> nf;
-  EXPECT_EQ(magic, "OFF");
-  EXPECT_EQ(nv, 2500u);
-  std::istringstream is(before);
-  std::size_t inv = 0, inf = 0;
-  is >> magic >> inv >> inf;
-  EXPECT_EQ(nf, inf);
-
-  std::istringstream rs(slurp(p("r.off")));
-  std::size_t rv = 0;
-  rs >> magic >> rv;
-  EXPECT_EQ(rv, relief);
+  const Off_contents base = read_off(p("base.off"));
+  EXPECT_EQ(base.points.size(), 2500u);
+  EXPECT_EQ(base.faces.size(), read_off(in).faces.size());
+  EXPECT_EQ(read_off(p("r.off")).points.size(), relief);
 
   const std::string ply = slurp(p("out.ply"));
   EXPECT_NE(ply.find("property double height"), std::string::npos);
@@ -409,18 +428,14 @@ TEST_F(Tool, ReadsEveryFormat)
 {
   const std::string off = generate("--shape disc", "m.off");
   // the same mesh as OBJ, and as STL, which the tool welds back
-  std::ifstream in(off);
-  std::string magic;
-  std::size_t nv, nf, ne;
-  in >> magic >> nv >> nf >> ne;
-  std::vector<std::array<double, 3> > pts(nv);
-  for(auto& q : pts)
-    in >> q[0] >> q[1] >> q[2];
-  std::vector<std::array<std::size_t, 3> > tris(nf);
-  for(auto& t : tris)
+  const Off_contents mesh = read_off(off);
+  const std::size_t nv = mesh.points.size(), nf = mesh.faces.size();
+  const auto& pts = mesh.points;
+  std::vector<std::array<std::size_t, 3> > tris;
+  for(const auto& f : mesh.faces)
   {
-    int k;
-    in >> k >> t[0] >> t[1] >> t[2];
+    ASSERT_EQ(f[0], 3u);
+    tris.push_back({f[1], f[2], f[3]});
   }
   {
     std::ofstream obj(p("m.obj"));
@@ -494,21 +509,15 @@ TEST_F(Tool, PolygonsAreTriangulatedWithinTheirOutline)
   const Outcome r = run("extract " + p("L.obj") + " --base " + p("base.off"));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("polygonal faces were triangulated"), std::string::npos) << r.err;
-  std::istringstream base(slurp(p("base.off")));
-  std::string magic;
-  std::size_t nv = 0, nf = 0, ne = 0;
-  base >> magic >> nv >> nf >> ne;
-  ASSERT_EQ(nv, 6u);
-  ASSERT_EQ(nf, 4u);
-  std::vector<std::array<double, 3> > q(nv);
-  for(auto& c : q)
-    base >> c[0] >> c[1] >> c[2];
+  const Off_contents base = read_off(p("base.off"));
+  ASSERT_EQ(base.points.size(), 6u);
+  ASSERT_EQ(base.faces.size(), 4u);
+  const auto& q = base.points;
   double area = 0.;
-  for(std::size_t f = 0; f < nf; ++f)
+  for(const auto& f : base.faces)
   {
-    std::size_t k, a, b, c;
-    base >> k >> a >> b >> c;
-    ASSERT_EQ(k, 3u);
+    ASSERT_EQ(f[0], 3u);
+    const std::size_t a = f[1], b = f[2], c = f[3];
     area += 0.5 * std::abs((q[b][0] - q[a][0]) * (q[c][1] - q[a][1]) - (q[c][0] - q[a][0]) * (q[b][1] - q[a][1]));
   }
   EXPECT_NEAR(area, 3., 1e-12);
@@ -576,11 +585,7 @@ TEST_F(Tool, TranslateWritesMeshLabelsAndCorrespondence)
   EXPECT_EQ(slurp(in), before);
   const auto out_labels = lines(p("lo.txt"));
   const auto corr = lines(p("c.txt"));
-  std::ifstream off(p("out.off"));
-  std::string magic;
-  std::size_t nv = 0, nf = 0, ne = 0;
-  off >> magic >> nv >> nf >> ne;
-  ASSERT_EQ(magic, "OFF");
+  const std::size_t nv = read_off(p("out.off")).points.size();
   ASSERT_EQ(out_labels.size(), nv);
   ASSERT_EQ(corr.size(), nv);
   std::vector<int> seen(labels.size(), 0);
