@@ -268,9 +268,7 @@ TEST(ExtractRelief, WorksOnPolyhedron3)
   ASSERT_TRUE(on_poly.success) << on_poly.message;
   ASSERT_EQ(on_poly.vertices.size(), num_vertices(poly));
   EXPECT_EQ(on_poly.number_of_relief_vertices, on_sm.number_of_relief_vertices);
-  // The same vertex, found by its position, gets the same label and height, to
-  // the error of eq. (1)'s coarse sampling, whose seeds follow the order of each
-  // vertex's ring (up to 0.11% of the relief's height measured).
+  // the same vertex, found by its position, gets the same label and height
   std::map<RS::Point, std::size_t> index;
   for(V v : g.mesh.vertices())
     index[g.mesh.point(v)] = std::size_t(v);
@@ -279,7 +277,7 @@ TEST(ExtractRelief, WorksOnPolyhedron3)
   {
     const std::size_t j = index.at(on_poly.vertices[i]->point());
     differ += on_poly.is_relief[i] != on_sm.is_relief[j];
-    EXPECT_NEAR(on_poly.heights[i], on_sm.heights[j], 2e-3 * g.relief_height);
+    EXPECT_NEAR(on_poly.heights[i], on_sm.heights[j], 1e-9);
   }
   EXPECT_EQ(differ, 0u);
 }

@@ -469,15 +469,14 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     return input_vertex_normals;
   };
   std::vector<Vec3> smoothed_normals;
-  // eq. (1)'s coarse sampling of the input, if any, built when first needed; at
-  // the reference sampling too (see coarse_smoothing_radius())
+  // eq. (1)'s coarse sampling of the input, if any, built when first needed
   Coarse_sampling input_sampling;
   const Coarse_sampling* input_sampling_used = nullptr;
   // a given detail scale uses the normals of its low-passed surface only
   if(opt.detail_scale <= 0.)
   {
     say("smoothing normals");
-    input_sampling_used = coarse_sampling_for(input, smoothing_scale, nullptr, input_sampling, true);
+    input_sampling_used = coarse_sampling_for(input, smoothing_scale, nullptr, input_sampling);
     out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, bilaplacian,
                                           input_sampling_used, &input_normals());
     if(!out.status.success)
@@ -655,11 +654,9 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   const std::size_t used_vertices = input.number_of_used_vertices();
   // On a mesh finer than eq. (1)'s cut-off needs, the position rounds fill its
   // coarse sampling (see coarse_filled_base()); the normals that the last round
-  // takes from them, while the region stands, are these. A sampling of a mesh
-  // at the reference sampling is too coarse for them.
+  // takes from them, while the region stands, are these.
   std::vector<Vec3> coarse_filled_normals;
-  const bool coarse_rounds =
-    sampling != nullptr && !smooth_fill && coarse_smoothing_radius(m, smoothing_scale) > 0;
+  const bool coarse_rounds = sampling != nullptr && !smooth_fill;
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
     if(round + 1 >= opt.refinement_iterations)
