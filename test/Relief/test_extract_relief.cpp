@@ -268,7 +268,9 @@ TEST(ExtractRelief, WorksOnPolyhedron3)
   ASSERT_TRUE(on_poly.success) << on_poly.message;
   ASSERT_EQ(on_poly.vertices.size(), num_vertices(poly));
   EXPECT_EQ(on_poly.number_of_relief_vertices, on_sm.number_of_relief_vertices);
-  // the same vertex, found by its position, gets the same label and height
+  // The same vertex, found by its position, gets the same label and height, to
+  // the error of eq. (1)'s coarse sampling, whose seeds follow the order of each
+  // vertex's ring (up to 0.11% of the relief's height measured).
   std::map<RS::Point, std::size_t> index;
   for(V v : g.mesh.vertices())
     index[g.mesh.point(v)] = std::size_t(v);
@@ -277,7 +279,7 @@ TEST(ExtractRelief, WorksOnPolyhedron3)
   {
     const std::size_t j = index.at(on_poly.vertices[i]->point());
     differ += on_poly.is_relief[i] != on_sm.is_relief[j];
-    EXPECT_NEAR(on_poly.heights[i], on_sm.heights[j], 1e-9);
+    EXPECT_NEAR(on_poly.heights[i], on_sm.heights[j], 2e-3 * g.relief_height);
   }
   EXPECT_EQ(differ, 0u);
 }
@@ -369,6 +371,29 @@ TEST(ScanInput, TexturedBackgroundStaysBackground)
     EXPECT_GT(q.result.detail_scale, 0.) << c.label();
     EXPECT_EQ(q.components.spurious, 0) << c.label();
   }
+}
+
+// At the suites' sampling the input's eq. (1) runs on a coarse sampling (see
+// coarse_smoothing_radius()); two other instances of scan cases on which that
+// sampling alone went wrong, and the fine solve decides instead: a textured
+// surface (the detail search found no detail scale, three spurious
+// components) and a clean plane whose relief the boundary cuts (no relief on
+// the surface as it is, then a wrong one low-passed: IoU 0.596).
+TEST(ScanInput, FineSolveDecidesWhereTheCoarseSamplingWouldNot)
+{
+  RS::Case textured = scan_case(RS::Base::sphere, RS::Shape::strokes, 0.15, true, 0., true);
+  RS::Case cut = RS::labelled_case(RS::Base::plane, RS::Shape::edge, false, 100);
+  for(RS::Case* c : {&textured, &cut})
+    c->seed = (c->seed + 2u * 7919u) % 100000u; // the third instance of `evaluate_extraction --seeds 3`
+  const Scan_quality t = run_scan_case(textured);
+  EXPECT_GE(t.iou, 0.95);
+  EXPECT_LE(t.base_error, 0.05);
+  EXPECT_GT(t.result.detail_scale, 0.);
+  EXPECT_EQ(t.components.spurious, 0);
+  const Scan_quality e = run_scan_case(cut);
+  EXPECT_GE(e.iou, 0.97);
+  EXPECT_LE(e.base_error, 0.05);
+  EXPECT_EQ(e.result.detail_scale, 0.);
 }
 
 TEST(ScanInput, NoisyPositions)

@@ -262,6 +262,62 @@ TEST(SmoothNormals, CoarseSamplingCarriesTheLowPass)
   EXPECT_EQ(I::coarse_smoothing_radius(fine, diagonal / 2.), 1);
 }
 
+// At the suites' sampling the input's eq. (1) goes to balls of one ring too,
+// seeds about 3 rings apart, filtering the means of the balls: on seeds alone
+// the texture of 6 samples per wavelength aliases into the low-pass.
+TEST(SmoothNormals, CoarseSamplingAtTheReferenceSamplingFiltersMeans)
+{
+  namespace I = CGAL::Relief::internal;
+  for(bool random : {false, true})
+  {
+    const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::sphere, RS::Shape::domes, false, 100, 0.15, random));
+    I::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+    const I::Mesh_arrays& m = c.arrays;
+    const double scale = I::effective_smoothing_scale(m, 0.);
+    ASSERT_EQ(I::coarse_smoothing_radius(m, scale), 0);
+    ASSERT_EQ(I::coarse_smoothing_radius(m, scale, true), 1);
+    // 15 seeds per cut-off wavelength at least
+    EXPECT_EQ(I::coarse_smoothing_radius(m, 44. * m.mean_edge_length, true), 0);
+    EXPECT_EQ(I::coarse_smoothing_radius(m, 46. * m.mean_edge_length, true), 1);
+    I::Coarse_sampling own;
+    const I::Coarse_sampling* sampling = I::coarse_sampling_for(m, scale, nullptr, own, true);
+    ASSERT_NE(sampling, nullptr);
+    EXPECT_TRUE(sampling->low_pass_of_means);
+    I::Coarse_sampling of_seeds = *sampling;
+    of_seeds.low_pass_of_means = false;
+    I::Default_solver solver;
+    std::vector<I::Vec3> exact, means, seeds;
+    ASSERT_TRUE(I::smoothed_surface_normals_on_mesh(m, scale, solver, exact, nullptr).success);
+    ASSERT_TRUE(I::coarse_smoothed_surface_normals(m, scale, *sampling, solver, means).success);
+    ASSERT_TRUE(I::coarse_smoothed_surface_normals(m, scale, of_seeds, solver, seeds).success);
+    // mean angles in degrees to the true base normal (measured: means 2.90 and
+    // 4.17, seeds 4.33 and 5.18, the mesh's own solve 12.7 and 11.1, its vertex
+    // normals keeping the texture that the aggregates average out)
+    const auto off = [&](const std::vector<I::Vec3>& normals) {
+      double sum = 0.;
+      for(std::size_t v = 0; v < m.number_of_vertices(); ++v)
+      {
+        const auto t = CGAL::Polygon_mesh_processing::compute_vertex_normal(c.number[v], g.base);
+        sum += std::acos(std::min(1., normals[v].dot(I::Vec3(t.x(), t.y(), t.z()))));
+      }
+      return sum * 180. / CGAL_PI / double(m.number_of_vertices());
+    };
+    const double exact_off = off(exact), means_off = off(means), seeds_off = off(seeds);
+    EXPECT_LT(means_off, seeds_off) << "random " << random << ": mesh " << exact_off;
+    EXPECT_LT(means_off, exact_off) << "random " << random << ": seeds " << seeds_off;
+  }
+  // a mesh finer than the reference keeps the seeds' points
+  RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::disc, false, true, 100);
+  I::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+  I::Mesh_arrays fine = c.arrays;
+  const double diagonal = 2. * I::effective_smoothing_scale(fine, 0.);
+  fine.mean_edge_length = diagonal / 310.;
+  I::Coarse_sampling own;
+  const I::Coarse_sampling* sampling = I::coarse_sampling_for(fine, diagonal / 2., nullptr, own, true);
+  ASSERT_NE(sampling, nullptr);
+  EXPECT_FALSE(sampling->low_pass_of_means);
+}
+
 TEST(SmoothNormals, CoarseSamplingFillsTheUnreliableNormals)
 {
   namespace I = CGAL::Relief::internal;

@@ -36,6 +36,7 @@ struct Coarse_sampling
   Mesh_arrays mesh;
   std::vector<std::size_t> seed;      // coarse vertex -> its fine vertex
   std::vector<std::size_t> aggregate; // fine vertex -> its coarse vertex (`none` when isolated)
+  bool low_pass_of_means = false;     // eq. (1) filters the aggregates' mean points, not the seeds'
 };
 
 /// Aggregates of whole balls: a vertex whose `radius`-ring ball is still free

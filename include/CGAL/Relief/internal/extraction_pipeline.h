@@ -228,6 +228,17 @@ void cache_candidates_side_by_side(const Mesh_arrays& m, const std::vector<doubl
 #endif
 }
 
+/// The vertices of `m` (at `points`) whose normal agrees with `smoothed_normals`
+/// and stays so after the erosion of the reliable set.
+inline std::ptrdiff_t eroded_agreement(const Mesh_arrays& m, const std::vector<Vec3>& points,
+                                       const std::vector<Vec3>& smoothed_normals, const Extraction_options& opt)
+{
+  const std::vector<char> agree =
+    normals_agreeing(m, vertex_normals(m, points), smoothed_normals, opt.reliable_normal_cosine);
+  const std::vector<char> eroded = dilate(m, agree, opt.reliable_erosion_rings, false);
+  return std::count(eroded.begin(), eroded.end(), 1);
+}
+
 /// Fine detail (a texture, scan noise) makes every normal disagree with the
 /// smoothed surface, so that the reliable set shrinks to scattered points that
 /// the erosion removes. The positions are low-passed at 0, 2h, 4h, 6h, 8h, 12h, 16h (h
@@ -288,10 +299,8 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
         return status;
     }
     const std::vector<Vec3>& points = candidate > 0. ? low.points : m.points;
-    const std::vector<char> agree = normals_agreeing(m, vertex_normals(m, points), normals, opt.reliable_normal_cosine);
-    const std::vector<char> eroded = dilate(m, agree, opt.reliable_erosion_rings, false);
     scales.push_back(candidate);
-    kept.push_back(std::count(eroded.begin(), eroded.end(), 1));
+    kept.push_back(eroded_agreement(m, points, normals, opt));
     // coherent background over most of the surface as it is: no detail to remove
     if(candidate == 0. && 2 * kept.back() >= std::ptrdiff_t(active))
     {
@@ -469,18 +478,37 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     return input_vertex_normals;
   };
   std::vector<Vec3> smoothed_normals;
-  // eq. (1)'s coarse sampling of the input, if any, built when first needed
+  // eq. (1)'s coarse sampling of the input, if any, built when first needed; at
+  // the reference sampling too (see coarse_smoothing_radius())
   Coarse_sampling input_sampling;
   const Coarse_sampling* input_sampling_used = nullptr;
   // a given detail scale uses the normals of its low-passed surface only
   if(opt.detail_scale <= 0.)
   {
     say("smoothing normals");
-    input_sampling_used = coarse_sampling_for(input, smoothing_scale, nullptr, input_sampling);
+    input_sampling_used =
+      coarse_sampling_for(input, smoothing_scale, nullptr, input_sampling, opt.sampled_at_reference);
     out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, bilaplacian,
                                           input_sampling_used, &input_normals());
     if(!out.status.success)
       return out;
+    out.on_reference_sampling = input_sampling_used != nullptr && input_sampling_used->low_pass_of_means;
+    // The detail scale's search measures low-pass against the surface as it is,
+    // whose reliable set the fine solve's normals set: the means' normals agree
+    // at more textured vertices (on a textured sphere 1.0% of them against 0.4%),
+    // enough to fail the search's tenfold test. A surface that is not coherent
+    // as it is goes back to the fine solve.
+    if(out.on_reference_sampling && opt.detail_scale < 0. &&
+       2 * eroded_agreement(input, input.points, smoothed_normals, opt) <
+         std::ptrdiff_t(input.number_of_used_vertices()))
+    {
+      input_sampling_used = nullptr;
+      out.on_reference_sampling = false;
+      out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, bilaplacian, nullptr,
+                                            &input_normals());
+      if(!out.status.success)
+        return out;
+    }
   }
   out.times.smooth_normals = clock.lap();
 
@@ -654,9 +682,11 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   const std::size_t used_vertices = input.number_of_used_vertices();
   // On a mesh finer than eq. (1)'s cut-off needs, the position rounds fill its
   // coarse sampling (see coarse_filled_base()); the normals that the last round
-  // takes from them, while the region stands, are these.
+  // takes from them, while the region stands, are these. A sampling of a mesh
+  // at the reference sampling is too coarse for them.
   std::vector<Vec3> coarse_filled_normals;
-  const bool coarse_rounds = sampling != nullptr && !smooth_fill;
+  const bool coarse_rounds =
+    sampling != nullptr && !smooth_fill && coarse_smoothing_radius(m, smoothing_scale) > 0;
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
     if(round + 1 >= opt.refinement_iterations)
@@ -893,6 +923,17 @@ Extraction_output extract_core(const Mesh_arrays& input, const Extraction_option
     Extraction_output out =
       extract_at_scale(input, opt, scale, bilaplacian, solver, progress, cache);
     spent += out.times;
+    // A relief cut by the boundary of a clean plane was found by the fine solve
+    // and missed on the coarse sampling of the reference sampling: where that
+    // sampling finds nothing, the fine solve decides.
+    if(out.on_reference_sampling && out.status.success && out.segmentation.number_of_relief == 0 &&
+       !out.segmentation.user_threshold)
+    {
+      Extraction_options fine = opt;
+      fine.sampled_at_reference = false;
+      out = extract_at_scale(input, fine, scale, bilaplacian, solver, progress, cache);
+      spent += out.times;
+    }
     const auto used_reliable = [&] { return number_of_used_reliable(input, out.reliable); };
     // Half of the surface reliable as it is skips the detail scale's search.
     // A wide smooth relief can keep that many: the scallop height map at
