@@ -228,13 +228,12 @@ void cache_candidates_side_by_side(const Mesh_arrays& m, const std::vector<doubl
 #endif
 }
 
-/// The vertices of `m` (at `points`) whose normal agrees with `smoothed_normals`
-/// and stays so after the erosion of the reliable set.
-inline std::ptrdiff_t eroded_agreement(const Mesh_arrays& m, const std::vector<Vec3>& points,
+/// The vertices of `m` whose vertex normal agrees with `smoothed_normals` and
+/// stays so after the erosion of the reliable set.
+inline std::ptrdiff_t eroded_agreement(const Mesh_arrays& m, const std::vector<Vec3>& normals,
                                        const std::vector<Vec3>& smoothed_normals, const Extraction_options& opt)
 {
-  const std::vector<char> agree =
-    normals_agreeing(m, vertex_normals(m, points), smoothed_normals, opt.reliable_normal_cosine);
+  const std::vector<char> agree = normals_agreeing(m, normals, smoothed_normals, opt.reliable_normal_cosine);
   const std::vector<char> eroded = dilate(m, agree, opt.reliable_erosion_rings, false);
   return std::count(eroded.begin(), eroded.end(), 1);
 }
@@ -300,7 +299,7 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
     }
     const std::vector<Vec3>& points = candidate > 0. ? low.points : m.points;
     scales.push_back(candidate);
-    kept.push_back(eroded_agreement(m, points, normals, opt));
+    kept.push_back(eroded_agreement(m, vertex_normals(m, points), normals, opt));
     // coherent background over most of the surface as it is: no detail to remove
     if(candidate == 0. && 2 * kept.back() >= std::ptrdiff_t(active))
     {
@@ -499,7 +498,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     // enough to fail the search's tenfold test. A surface that is not coherent
     // as it is goes back to the fine solve.
     if(out.on_reference_sampling && opt.detail_scale < 0. &&
-       2 * eroded_agreement(input, input.points, smoothed_normals, opt) <
+       2 * eroded_agreement(input, input_normals(), smoothed_normals, opt) <
          std::ptrdiff_t(input.number_of_used_vertices()))
     {
       input_sampling_used = nullptr;
@@ -683,10 +682,10 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // On a mesh finer than eq. (1)'s cut-off needs, the position rounds fill its
   // coarse sampling (see coarse_filled_base()); the normals that the last round
   // takes from them, while the region stands, are these. A sampling of a mesh
-  // at the reference sampling is too coarse for them.
+  // at the reference sampling (the one whose means eq. (1) filters) is too
+  // coarse for them.
   std::vector<Vec3> coarse_filled_normals;
-  const bool coarse_rounds =
-    sampling != nullptr && !smooth_fill && coarse_smoothing_radius(m, smoothing_scale) > 0;
+  const bool coarse_rounds = sampling != nullptr && !smooth_fill && !sampling->low_pass_of_means;
   for(int round = 0; round < opt.refinement_iterations; ++round)
   {
     if(round + 1 >= opt.refinement_iterations)
