@@ -300,7 +300,7 @@ int main(int argc, char** argv)
       {
         Scan_case drawn = k;
         drawn.instance = instance;
-        drawn.c.seed = (k.c.seed + unsigned(instance) * 7919u) % 100000u;
+        drawn.c = RS::drawn_instance(k.c, instance);
         ++total;
         scan_failures += !run_scan_case(drawn, rounds, iou_sum, count, categories);
       }

@@ -381,10 +381,9 @@ TEST(ScanInput, TexturedBackgroundStaysBackground)
 // the surface as it is, then a wrong one low-passed: IoU 0.596).
 TEST(ScanInput, FineSolveDecidesWhereTheCoarseSamplingWouldNot)
 {
-  RS::Case textured = scan_case(RS::Base::sphere, RS::Shape::strokes, 0.15, true, 0., true);
-  RS::Case cut = RS::labelled_case(RS::Base::plane, RS::Shape::edge, false, 100);
-  for(RS::Case* c : {&textured, &cut})
-    c->seed = (c->seed + 2u * 7919u) % 100000u; // the third instance of `evaluate_extraction --seeds 3`
+  // the third instances of `evaluate_extraction --seeds 3`
+  const RS::Case textured = RS::drawn_instance(scan_case(RS::Base::sphere, RS::Shape::strokes, 0.15, true, 0., true), 2);
+  const RS::Case cut = RS::drawn_instance(RS::labelled_case(RS::Base::plane, RS::Shape::edge, false, 100), 2);
   const Scan_quality t = run_scan_case(textured);
   EXPECT_GE(t.iou, 0.95);
   EXPECT_LE(t.base_error, 0.05);

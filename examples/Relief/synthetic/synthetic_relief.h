@@ -130,6 +130,14 @@ inline Case labelled_case(Base base, Shape shape, bool lowered, int resolution, 
   return c;
 }
 
+/// The `instance`-th draw of `c` (0: `c` itself): the same shapes and
+/// amplitudes, another jitter, texture phase and noise.
+inline Case drawn_instance(Case c, int instance)
+{
+  c.seed = (c.seed + unsigned(instance) * 7919u) % 100000u;
+  return c;
+}
+
 struct Ground_truth
 {
   Mesh mesh;                       // the relief mesh
