@@ -1018,6 +1018,13 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
   EXPECT_EQ(large.number_of_analyses(), 2u);
   Solver small;           // the default threshold: these go to SimplicialLDLT
   check(small, A, false);
+  // SimplicialLDLT orders a pattern once: another matrix of it (the refill's
+  // cotangent fill after its position round) is factored on that ordering
+  check(small, A2, false);
+  EXPECT_EQ(small.number_of_ldlt_analyses(), 1u);
+  check(small, B, false);
+  EXPECT_EQ(small.number_of_ldlt_analyses(), 2u);
+  EXPECT_EQ(small.number_of_analyses(), 0u);
   // the threshold counts the whole matrix's entries, also when only its lower
   // triangle is stored (as solve_pinned stores it for this solver)
   Solver at_threshold(A.nonZeros());

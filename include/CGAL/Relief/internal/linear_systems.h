@@ -53,7 +53,8 @@ using Sparse = Eigen::SparseMatrix<double>;
 /// factor against 1.9 GB; the Laplacian there, 7M nonzeros: 12.2 s against 8.1 s).
 /// A matrix with the pattern of one of the last two analysed reuses its
 /// analysis (the detail-scale search refactors one pattern with other weights;
-/// the refill alternates two).
+/// the refill alternates two). `SimplicialLDLT` likewise keeps the ordering of
+/// its last pattern.
 /// Copies share the factorization, as with `CGAL::Eigen_solver_traits`.
 /// Eigen's CHOLMOD factorization that can give its numerical factor back and
 /// keep the analysis, so that a later matrix of the same pattern is factored
@@ -92,6 +93,9 @@ public:
   /// How many patterns CHOLMOD has analysed (the rest reused an analysis).
   std::size_t number_of_analyses() const { return m_state->analyses; }
 
+  /// How many patterns `SimplicialLDLT` has ordered (the rest reused an ordering).
+  std::size_t number_of_ldlt_analyses() const { return m_state->ldlt_analyses; }
+
   /// How many of them analyse() ran ahead of a factorization.
   std::size_t number_of_analyses_ahead() const { return m_state->analyses_ahead; }
 
@@ -113,7 +117,17 @@ public:
     if(goes_to_ldlt(nonzeros, M.cols()))
     {
       s.cholmod.reset();
-      s.ldlt = std::make_unique<Eigen::SimplicialLDLT<Matrix::EigenType> >(M);
+      // The refill's position round and its cotangent fill factor one pattern:
+      // its ordering (a quarter of either factorization at 15K vertices) is
+      // computed once.
+      if(!s.ldlt || !same_pattern(s.ldlt_analysed, M))
+      {
+        s.ldlt = std::make_unique<Eigen::SimplicialLDLT<Matrix::EigenType> >();
+        s.ldlt->analyzePattern(M);
+        s.ldlt_analysed = pattern_of(M);
+        ++s.ldlt_analyses;
+      }
+      s.ldlt->factorize(M);
       // LDL^T also factors indefinite matrices; the systems here must be definite
       s.factored = s.ldlt->info() == Eigen::Success && (s.ldlt->vectorD().array() > 0.).all();
       return s.factored;
@@ -214,8 +228,7 @@ private:
         return false;
       }
       ++s.analyses;
-      s.analysed.outer.assign(M.outerIndexPtr(), M.outerIndexPtr() + M.outerSize() + 1);
-      s.analysed.inner.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
+      s.analysed = pattern_of(M);
     }
     return true;
   }
@@ -235,9 +248,9 @@ private:
   {
     std::unique_ptr<Eigen::SimplicialLDLT<Matrix::EigenType> > ldlt;
     std::unique_ptr<Cholmod_factorization<Matrix::EigenType> > cholmod, other;
-    Pattern analysed, other_analysed; // the patterns of `cholmod` and `other`
+    Pattern analysed, other_analysed, ldlt_analysed; // the patterns of `cholmod`, `other` and `ldlt`
     bool factored = false;
-    std::size_t analyses = 0, analyses_ahead = 0, factorizations = 0;
+    std::size_t analyses = 0, analyses_ahead = 0, factorizations = 0, ldlt_analyses = 0;
   };
 
   template <typename Right_hand_side, typename Solution>
@@ -253,6 +266,14 @@ private:
     }
     X = s.ldlt->solve(B);
     return s.ldlt->info() == Eigen::Success;
+  }
+
+  static Pattern pattern_of(const Matrix::EigenType& M)
+  {
+    Pattern p;
+    p.outer.assign(M.outerIndexPtr(), M.outerIndexPtr() + M.outerSize() + 1);
+    p.inner.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
+    return p;
   }
 
   static bool same_pattern(const Pattern& p, const Matrix::EigenType& M)
