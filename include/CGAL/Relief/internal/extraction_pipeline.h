@@ -253,6 +253,8 @@ inline std::ptrdiff_t eroded_agreement(const Mesh_arrays& m, const std::vector<V
 /// keep the next finer candidate instead (try_finer_detail_scale()).
 /// `filtered` receives the positions at that scale; `cache` keeps what was
 /// computed for every candidate, for this call and the next ones.
+/// `kept_as_it_is` is the first candidate's count, eroded_agreement() of the
+/// surface as it is with `input_smoothed_normals`, which the caller has measured.
 ///
 /// The smoothed normals are those of each low-passed surface: eq. (1)'s weights
 /// fall where the normals vary, so on the raw textured surface they would fall
@@ -263,7 +265,7 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
                                  const Bilaplacian_on_demand& bilaplacian, Solver& solver, double& scale,
                                  std::vector<Vec3>& filtered,
                                  std::vector<Vec3>& smoothed_normals,
-                                 Detail_cache& cache, bool& coherent)
+                                 Detail_cache& cache, bool& coherent, std::ptrdiff_t kept_as_it_is)
 {
   coherent = false;
   const double spacing = reference_spacing(m);
@@ -297,9 +299,8 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
       if(!status.success)
         return status;
     }
-    const std::vector<Vec3>& points = candidate > 0. ? low.points : m.points;
     scales.push_back(candidate);
-    kept.push_back(eroded_agreement(m, vertex_normals(m, points), normals, opt));
+    kept.push_back(candidate > 0. ? eroded_agreement(m, vertex_normals(m, low.points), normals, opt) : kept_as_it_is);
     // coherent background over most of the surface as it is: no detail to remove
     if(candidate == 0. && 2 * kept.back() >= std::ptrdiff_t(active))
     {
@@ -481,6 +482,10 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // the reference sampling too (see coarse_smoothing_radius())
   Coarse_sampling input_sampling;
   const Coarse_sampling* input_sampling_used = nullptr;
+  // the vertices that stay reliable on the surface as it is, when the detail
+  // scale is searched (its first candidate)
+  std::ptrdiff_t kept_as_it_is = 0;
+  const auto agreement_as_it_is = [&] { return eroded_agreement(input, input_normals(), smoothed_normals, opt); };
   // a given detail scale uses the normals of its low-passed surface only
   if(opt.detail_scale <= 0.)
   {
@@ -497,16 +502,19 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     // at more textured vertices (on a textured sphere 1.0% of them against 0.4%),
     // enough to fail the search's tenfold test. A surface that is not coherent
     // as it is goes back to the fine solve.
-    if(out.on_reference_sampling && opt.detail_scale < 0. &&
-       2 * eroded_agreement(input, input_normals(), smoothed_normals, opt) <
-         std::ptrdiff_t(input.number_of_used_vertices()))
+    if(opt.detail_scale < 0.)
     {
-      input_sampling_used = nullptr;
-      out.on_reference_sampling = false;
-      out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, bilaplacian, nullptr,
-                                            &input_normals());
-      if(!out.status.success)
-        return out;
+      kept_as_it_is = agreement_as_it_is();
+      if(out.on_reference_sampling && 2 * kept_as_it_is < std::ptrdiff_t(input.number_of_used_vertices()))
+      {
+        input_sampling_used = nullptr;
+        out.on_reference_sampling = false;
+        out.status = smoothed_surface_normals(input, smoothing_scale, solver, smoothed_normals, bilaplacian, nullptr,
+                                              &input_normals());
+        if(!out.status.success)
+          return out;
+        kept_as_it_is = agreement_as_it_is();
+      }
     }
   }
   out.times.smooth_normals = clock.lap();
@@ -522,7 +530,8 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     {
       const std::vector<Vec3> input_smoothed = smoothed_normals;
       out.status = choose_detail_scale(input, opt, smoothing_scale, input_smoothed, bilaplacian, solver,
-                                       out.detail_scale, filtered, smoothed_normals, cache, out.coherent_surface);
+                                       out.detail_scale, filtered, smoothed_normals, cache, out.coherent_surface,
+                                       kept_as_it_is);
       // what the finer detail scale's run needs, or the next run's search
       cache.keep_only(finer_detail_scale(reference_spacing(input), out.detail_scale));
     }
