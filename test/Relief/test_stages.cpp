@@ -1034,7 +1034,8 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
   check(above_threshold, RI::Sparse(A.triangularView<Eigen::Lower>()), false);
   // by default the stencil counts as well as the size: a bilaplacian goes to
   // CHOLMOD, a Laplacian with more nonzeros but fewer per column does not
-  const RI::Sparse wide = grid_bilaplacian(90, 1e-3), narrow = RI::Sparse(grid_laplacian(150) + 1e-3 * identity(150 * 150));
+  const RI::Sparse wide = grid_bilaplacian(160, 1e-3);
+  const RI::Sparse narrow = RI::Sparse(grid_laplacian(260) + 1e-3 * identity(260 * 260));
   ASSERT_GT(narrow.nonZeros(), wide.nonZeros());
   Solver by_default;
   check(by_default, wide, true);

@@ -39,12 +39,12 @@ using Sparse = Eigen::SparseMatrix<double>;
 /// save. Where the two cross depends on the stencil, whose width sets the
 /// factor's fill (`bench_extraction --benchmark_filter=SolverThreshold`, one
 /// factorization and three solves pinned on a plane's border, CHOLMOD's time
-/// over `SimplicialLDLT`'s): the bilaplacian (19 nonzeros per column) 0.96 at
-/// 30K nonzeros, 0.83 at 69K, 0.50 at 194K, 0.30 at 1.2M; the graph Laplacian
-/// (7 per column) 1.28 at 25K, 1.42 at 69K, 1.14 at 136K, 0.95 at 278K, 0.82
-/// at 418K, 0.53 at 855K. By default a system goes to CHOLMOD when its
-/// nonzeros times its nonzeros per column reach 10^6 (the bilaplacian from
-/// about 53K nonzeros, the Laplacian from about 140K). CHOLMOD picks
+/// over `SimplicialLDLT`'s, both in one run): the bilaplacian (19 nonzeros per
+/// column) 1.71 at 30K nonzeros, 1.07 at 194K, 0.83 at 383K, 0.48 at 1.2M; the
+/// graph Laplacian (7 per column) 1.08 at 25K, 2.41 at 69K, 1.53 at 418K, 1.05
+/// at 855K. By default a system goes to CHOLMOD when its nonzeros times its
+/// nonzeros per column reach 4 10^6 (the bilaplacian from about 210K nonzeros,
+/// the Laplacian from about 570K). CHOLMOD picks
 /// supernodal or simplicial by its own
 /// rule; one fill-reducing ordering is computed, not CHOLMOD's default of
 /// several: AMD, whose analysis is cheap, below ten million nonzeros; METIS
@@ -80,7 +80,7 @@ public:
   using Vector = CGAL::Eigen_vector<double>;
   using NT = double;
   static constexpr Eigen::Index nested_dissection_from = 10000000;
-  static constexpr double cholmod_from_work = 1e6;
+  static constexpr double cholmod_from_work = 4e6;
 
   /// Systems whose nonzeros times nonzeros per column reach `cholmod_from_work` go to CHOLMOD.
   Cholmod_solver() : m_state(std::make_shared<State>()) {}
