@@ -736,7 +736,14 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
       {
         part->scatter(part_base, base);
         h.assign(n, 0.);
-        part->scatter(heights_core(part->arrays, part_base, &part_region), h);
+        // A growing round's heights only decide where the region grows, from
+        // the heights near its rim, where the base lies close under the input:
+        // the tangent planes there are the closest points' (as on the coarse
+        // sampling), without the search (the 15K extraction's median went from
+        // 0.043 to 0.040 s). The last round measures the result with the search.
+        part->scatter(final_round ? heights_core(part->arrays, part_base, &part_region)
+                                  : tangent_plane_heights(part->arrays, part_base),
+                      h);
       }
     }
     if(!s.success)
