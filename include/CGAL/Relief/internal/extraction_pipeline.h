@@ -737,10 +737,10 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
         part->scatter(part_base, base);
         h.assign(n, 0.);
         // A growing round's heights only decide where the region grows, from
-        // the heights near its rim, where the base lies close under the input:
-        // the tangent planes there are the closest points' (as on the coarse
-        // sampling), without the search (the 15K extraction's median went from
-        // 0.043 to 0.040 s). The last round measures the result with the search.
+        // the heights near its rim, where the base lies close under the input
+        // and its tangent planes give the closest points' heights (as on the
+        // coarse sampling) without the search: the 15K extraction's median went
+        // from 0.043 to 0.040 s. The last round measures with the search.
         part->scatter(final_round ? heights_core(part->arrays, part_base, &part_region)
                                   : tangent_plane_heights(part->arrays, part_base),
                       h);
