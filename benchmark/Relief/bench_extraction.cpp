@@ -10,6 +10,9 @@
 //                     of the uniform graph Laplacian with the boundary fixed
 //   FairKnownRegion   CGAL::Polygon_mesh_processing::fair() on the true relief grown by two rings
 //   SmoothShapeStep   one step of CGAL::Polygon_mesh_processing::smooth_shape() on the whole mesh
+//   BilaplacianAssembly  the whole L^T L from the rings (the textured refill's and the
+//                     detail scale's systems), on one thread (second argument 1) and on
+//                     every core (0)
 //   SolverThreshold   where the default solver hands a system to CHOLMOD: one factorization
 //                     and solve (3 right-hand sides) of the bilaplacian (second argument 1)
 //                     or the graph Laplacian (0) pinned on the border, by SimplicialLDLT
@@ -31,6 +34,10 @@
 #include <limits>
 #include <map>
 #include <memory>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
 
 namespace RS = Relief_synthetic;
 using Mesh = RS::Mesh;
@@ -168,6 +175,26 @@ void BM_SmoothShapeStep(benchmark::State& state)
 }
 
 #if defined(CGAL_RELIEF_USE_CHOLMOD)
+void BM_BilaplacianAssembly(benchmark::State& state)
+{
+  namespace RI = CGAL::Relief::internal;
+  const Mesh& m = scene(int(state.range(0))).truth.mesh;
+  const RI::Mesh_context<Mesh> context(m, get(CGAL::vertex_point, m));
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> one_thread;
+  if(state.range(1) == 1)
+    one_thread = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, 1);
+#endif
+  RI::Sparse A;
+  for(auto _ : state)
+  {
+    A = RI::bilaplacian(context.arrays);
+    benchmark::DoNotOptimize(A.valuePtr());
+  }
+  state.counters["vertices"] = double(m.number_of_vertices());
+  state.counters["nonzeros"] = double(A.nonZeros());
+}
+
 void BM_SolverThreshold(benchmark::State& state)
 {
   namespace RI = CGAL::Relief::internal;
@@ -210,6 +237,7 @@ BENCHMARK(BM_Extraction) RELIEF_SIZES;
 BENCHMARK(BM_LaplacianLDLT) RELIEF_SIZES;
 BENCHMARK(BM_FairKnownRegion) RELIEF_SIZES;
 BENCHMARK(BM_SmoothShapeStep) RELIEF_SIZES;
+BENCHMARK(BM_BilaplacianAssembly)->ArgsProduct({{122, 245, 500, 1000}, {1, 0}})->Unit(benchmark::kMillisecond);
 
 } // namespace
 

@@ -1182,6 +1182,36 @@ TEST(Bilaplacian, BuiltOnDemandAndOnTheColumnsAPinnedSolveReads)
   EXPECT_EQ((X - Y).norm(), 0.);
 }
 
+TEST(Bilaplacian, AssembledInParallelBlocksIsTheSparseProductOnAnyNumberOfThreads)
+{
+  namespace RI = CGAL::Relief::internal;
+  // 73,984 vertices: more columns than one window of blocks holds (65,536)
+  RS::Ground_truth g = make_case(RS::Base::sphere, RS::Shape::strokes, false, true, 272);
+  RI::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+  const RI::Mesh_arrays& m = c.arrays;
+  ASSERT_GT(m.number_of_vertices(), 65536u);
+  const RI::Sparse L = RI::uniform_laplacian(m);
+  const RI::Sparse product = RI::Sparse(L.transpose()) * L;
+  RI::Sparse parallel = RI::bilaplacian(m);
+  EXPECT_LE((parallel - product).norm(), 1e-12 * product.norm());
+  EXPECT_EQ(parallel.nonZeros(), product.nonZeros());
+  EXPECT_EQ((RI::Sparse(parallel.transpose()) - parallel).norm(), 0.); // exactly symmetric
+#ifdef CGAL_LINKED_WITH_TBB
+  RI::Sparse serial;
+  {
+    tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    serial = RI::bilaplacian(m);
+  }
+  ASSERT_EQ(serial.nonZeros(), parallel.nonZeros());
+  parallel.makeCompressed();
+  serial.makeCompressed();
+  EXPECT_TRUE(std::equal(serial.innerIndexPtr(), serial.innerIndexPtr() + serial.nonZeros(), parallel.innerIndexPtr()));
+  EXPECT_TRUE(std::equal(serial.valuePtr(), serial.valuePtr() + serial.nonZeros(), parallel.valuePtr()));
+  EXPECT_TRUE(std::equal(serial.outerIndexPtr(), serial.outerIndexPtr() + serial.outerSize() + 1,
+                         parallel.outerIndexPtr()));
+#endif
+}
+
 TEST(CotangentBilaplacian, EqualsTheSparseProductOnTheFreeRows)
 {
   namespace RI = CGAL::Relief::internal;

@@ -129,7 +129,7 @@ inline const Sparse& given_or_built_bilaplacian(const Mesh_arrays& m, const Spar
 /// L^T L of a mesh, assembled when first asked for. On a mesh finer than the
 /// reference sampling, eq. (1) and the first base are solved on a coarse
 /// sampling, and without fine detail to remove the refill reads the rows of
-/// its region only: the whole matrix (2.4 s and 240 MB at a million vertices)
+/// its region only: the whole matrix (1.4 s and 240 MB at a million vertices)
 /// is then never needed.
 class Bilaplacian_on_demand
 {

@@ -349,14 +349,15 @@ inline Sparse uniform_laplacian(const Mesh_arrays& m)
 /// of G_ki G_kj, the k in increasing order in every entry, so that the matrix
 /// is exactly symmetric. Only the columns in `columns`, when given, are
 /// assembled. A sparse product would cost several times more time and a
-/// transposed copy of G.
+/// transposed copy of G. The columns are independent: the whole matrix is
+/// assembled in blocks of them on all cores and the blocks are appended in
+/// order, so that it is the same on any number of threads
+/// (`bench_extraction --benchmark_filter=BilaplacianAssembly`).
 template <typename Diagonal, typename Off_diagonal>
 Sparse ring_operator_normal_product(const Mesh_arrays& m, const Diagonal& diagonal, const Off_diagonal& off_diagonal,
                                     const std::vector<char>* columns = nullptr)
 {
   const int n = static_cast<int>(m.number_of_vertices());
-  std::vector<double> sum(std::size_t(n), 0.);
-  std::vector<int> seen(std::size_t(n), -1), rows;
   // G_ki for i in the ring of k: at the slot of i there (the ring is sorted)
   auto at = [&](std::size_t k, std::size_t i) {
     if(i == k)
@@ -385,53 +386,145 @@ Sparse ring_operator_normal_product(const Mesh_arrays& m, const Diagonal& diagon
   }
   Sparse A(n, n);
   A.reserve(Eigen::Index(estimate));
-  std::vector<std::size_t> around;
-  for(int i = 0; i < n; ++i)
+
+  // a thread's sums over the rows of one column, marked by the column they belong to
+  struct Scratch
   {
-    A.startVec(i);
+    std::vector<double> sum;
+    std::vector<int> seen, rows;
+    std::vector<std::size_t> around;
+  };
+  const auto make_scratch = [n] {
+    Scratch s;
+    s.sum.assign(std::size_t(n), 0.);
+    s.seen.assign(std::size_t(n), -1);
+    return s;
+  };
+  // the entries of a block of columns: their counts, then their rows and values in order
+  struct Block
+  {
+    std::vector<int> count, rows;
+    std::vector<double> values;
+  };
+  // the rows of column i, sorted, in s.rows, and their entries in s.sum
+  const auto sum_column = [&](int i, Scratch& s) {
     const std::size_t ui = std::size_t(i);
-    if(columns != nullptr && !(*columns)[ui])
-      continue;
     // the k with G_ki != 0: i and its ring (the ring is sorted)
-    around.clear();
+    s.around.clear();
     bool placed = false;
     for(std::size_t r = m.ring_begin[ui]; r < m.ring_begin[ui + 1]; ++r)
     {
       if(!placed && m.ring[r] > ui)
       {
-        around.push_back(ui);
+        s.around.push_back(ui);
         placed = true;
       }
-      around.push_back(m.ring[r]);
+      s.around.push_back(m.ring[r]);
     }
     if(!placed)
-      around.push_back(ui);
-    rows.clear();
-    for(std::size_t k : around)
+      s.around.push_back(ui);
+    s.rows.clear();
+    for(std::size_t k : s.around)
     {
       if(m.valence(k) == 0)
         continue;
       const double cki = at(k, ui);
       auto add = [&](std::size_t j, double ckj) {
-        if(seen[j] != i)
+        if(s.seen[j] != i)
         {
-          seen[j] = i;
-          sum[j] = 0.;
-          rows.push_back(int(j));
+          s.seen[j] = i;
+          s.sum[j] = 0.;
+          s.rows.push_back(int(j));
         }
-        sum[j] += cki * ckj;
+        s.sum[j] += cki * ckj;
       };
       add(k, diagonal(k));
       for(std::size_t r = m.ring_begin[k]; r < m.ring_begin[k + 1]; ++r)
         add(m.ring[r], off_diagonal(k, r));
     }
-    std::sort(rows.begin(), rows.end());
-    for(int j : rows)
-      A.insertBack(j, i) = sum[std::size_t(j)];
+    std::sort(s.rows.begin(), s.rows.end());
+  };
+  // A part of the matrix is assembled in place, on one thread: its columns are
+  // few, and the blocks' fresh buffers cost about what the second core saves
+  // (the refill's cotangent system at 15K: 1.5 to 1.8 ms in blocks, 1.4 ms in place).
+  if(columns != nullptr)
+  {
+    Scratch s = make_scratch();
+    for(int i = 0; i < n; ++i)
+    {
+      A.startVec(i);
+      if(!(*columns)[std::size_t(i)])
+        continue;
+      sum_column(i, s);
+      for(int j : s.rows)
+        A.insertBack(j, i) = s.sum[std::size_t(j)];
+    }
+    A.finalize();
+    return A;
   }
-  A.finalize();
-  if(columns == nullptr)
-    A.data().squeeze(); // the estimate was short and the storage doubled
+  // Windows of blocks bound the entries held beside the matrix; each block's
+  // entries are copied to their place in its storage (counted by then) in parallel.
+  constexpr int block_columns = 1024, window_blocks = 64;
+  std::vector<Block> blocks(window_blocks);
+  std::vector<Eigen::Index> block_start(window_blocks);
+  Thread_scratch<Scratch> scratch(make_scratch);
+  int* outer = A.outerIndexPtr();
+  outer[0] = 0;
+  Eigen::Index stored = 0;
+  for(int window = 0; window < n; window += block_columns * window_blocks)
+  {
+    const int window_end = std::min(n, window + block_columns * window_blocks);
+    const std::size_t count = std::size_t((window_end - window + block_columns - 1) / block_columns);
+    const auto assemble_block = [&](std::size_t b) {
+      Scratch& s = scratch.local();
+      Block& out = blocks[b];
+      out.count.clear();
+      out.rows.clear();
+      out.values.clear();
+      const int first = window + int(b) * block_columns, last = std::min(window_end, first + block_columns);
+      // a 2-ring holds 19 vertices where every valence is 6
+      out.count.reserve(std::size_t(block_columns));
+      out.rows.reserve(std::size_t(24 * (last - first)));
+      out.values.reserve(std::size_t(24 * (last - first)));
+      for(int i = first; i < last; ++i)
+      {
+        sum_column(i, s);
+        out.count.push_back(int(s.rows.size()));
+        for(int j : s.rows)
+        {
+          out.rows.push_back(j);
+          out.values.push_back(s.sum[std::size_t(j)]);
+        }
+      }
+    };
+    for_each_index(count, assemble_block, 1);
+    int i = window;
+    for(std::size_t b = 0; b < count; ++b)
+    {
+      block_start[b] = stored;
+      for(int c : blocks[b].count)
+      {
+        stored += c;
+        outer[++i] = int(stored);
+      }
+    }
+    if(A.data().allocatedSize() < stored)
+    {
+      // past a short estimate: room for the other columns as dense as these,
+      // and 5% more (each move copies the whole storage)
+      const double per_column = double(stored) / double(window_end);
+      A.data().reserve(stored - A.data().size() + Eigen::Index(1.05 * per_column * double(n - window_end)));
+    }
+    A.data().resize(stored);
+    const auto copy_block = [&](std::size_t b) {
+      std::copy(blocks[b].rows.begin(), blocks[b].rows.end(), A.innerIndexPtr() + block_start[b]);
+      std::copy(blocks[b].values.begin(), blocks[b].values.end(), A.valuePtr() + block_start[b]);
+    };
+    for_each_index(count, copy_block, 1);
+  }
+  // the whole matrix lives on: its storage is trimmed past 10% to spare
+  if(A.data().allocatedSize() > A.data().size() + A.data().size() / 10)
+    A.data().squeeze();
   return A;
 }
 

@@ -18,6 +18,7 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #endif
@@ -37,12 +38,13 @@ namespace internal {
 
 using Vec3 = Eigen::Vector3d;
 
-/// Runs f(0) ... f(n - 1), in parallel when CGAL is linked with TBB (the calls must be independent).
+/// Runs f(0) ... f(n - 1), in parallel when CGAL is linked with TBB (the calls
+/// must be independent), at least `grain` calls per task.
 template <typename F>
-void for_each_index(std::size_t n, const F& f)
+void for_each_index(std::size_t n, const F& f, std::size_t grain = 1024)
 {
 #ifdef CGAL_LINKED_WITH_TBB
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
     for(std::size_t i = r.begin(); i != r.end(); ++i)
       f(i);
   });
@@ -51,6 +53,37 @@ void for_each_index(std::size_t n, const F& f)
     f(i);
 #endif
 }
+
+/// A `Scratch` for each thread that asks for one (`local()`), made by `make`
+/// the first time and kept for the thread's later calls.
+template <typename Scratch>
+class Thread_scratch
+{
+public:
+  template <typename Make>
+  explicit Thread_scratch(const Make& make)
+#ifdef CGAL_LINKED_WITH_TBB
+    : m_scratch(make)
+#else
+    : m_scratch(make())
+#endif
+  {}
+  Scratch& local()
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    return m_scratch.local();
+#else
+    return m_scratch;
+#endif
+  }
+
+private:
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::enumerable_thread_specific<Scratch> m_scratch;
+#else
+  Scratch m_scratch;
+#endif
+};
 
 /// Runs `f` and `g`, on two threads when TBB is there.
 template <typename F, typename G>
