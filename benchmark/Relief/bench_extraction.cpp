@@ -174,7 +174,6 @@ void BM_SmoothShapeStep(benchmark::State& state)
   state.counters["vertices"] = double(s.truth.mesh.number_of_vertices());
 }
 
-#if defined(CGAL_RELIEF_USE_CHOLMOD)
 void BM_BilaplacianAssembly(benchmark::State& state)
 {
   namespace RI = CGAL::Relief::internal;
@@ -195,6 +194,7 @@ void BM_BilaplacianAssembly(benchmark::State& state)
   state.counters["nonzeros"] = double(A.nonZeros());
 }
 
+#if defined(CGAL_RELIEF_USE_CHOLMOD)
 void BM_SolverThreshold(benchmark::State& state)
 {
   namespace RI = CGAL::Relief::internal;
