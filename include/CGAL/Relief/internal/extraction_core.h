@@ -250,6 +250,13 @@ Solve_status smoothed_surface_normals_on_mesh(const Mesh_arrays& m, double scale
   return status;
 }
 
+/// Whether the cut-off `scale` spans the 45 edge lengths that a sampling of
+/// one-ring balls needs (see coarse_smoothing_radius()).
+inline bool wide_enough_for_means(const Mesh_arrays& m, double scale)
+{
+  return m.mean_edge_length > 0. && scale >= 45. * m.mean_edge_length;
+}
+
 /// The radius of the balls of a coarse sampling (see coarse_sampling()) that
 /// carries eq. (1) as faithfully as the samplings the defaults were set at, or 0
 /// when the mesh itself is no finer. Eq. (1) passes wavelengths above `scale`
@@ -278,7 +285,7 @@ inline int coarse_smoothing_radius(const Mesh_arrays& m, double scale, bool at_r
     return 0;
   const double spacing = std::min(reference_spacing(m), scale / 100.);
   const int radius = int(std::min(std::floor(2. * spacing / m.mean_edge_length + 1e-9), 1e6)) / 3;
-  if(radius == 0 && at_reference_sampling && scale >= 45. * m.mean_edge_length)
+  if(radius == 0 && at_reference_sampling && wide_enough_for_means(m, scale))
     return 1;
   return radius;
 }
@@ -297,11 +304,13 @@ inline const Coarse_sampling* coarse_sampling_for(const Mesh_arrays& m, double s
 {
   if(given != nullptr)
     return given;
-  const int radius = coarse_smoothing_radius(m, scale, at_reference_sampling);
-  if(radius == 0)
+  // the rule's radius, or balls of one ring whose means eq. (1) low-passes
+  const int by_rule = coarse_smoothing_radius(m, scale);
+  const bool of_means = by_rule == 0 && at_reference_sampling && wide_enough_for_means(m, scale);
+  if(by_rule == 0 && !of_means)
     return nullptr;
-  own = coarse_sampling(m, radius);
-  own.low_pass_of_means = coarse_smoothing_radius(m, scale) == 0;
+  own = coarse_sampling(m, of_means ? 1 : by_rule);
+  own.low_pass_of_means = of_means;
   return &own;
 }
 
