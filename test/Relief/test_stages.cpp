@@ -1053,6 +1053,48 @@ TEST(DefaultSolver, SolvesLikeSimplicialLDLTAndReportsFailure)
 #endif
 }
 
+TEST(DefaultSolver, OrdersItsSmallSystemsByTheAmdOfSuiteSparse)
+{
+#if !defined(CGAL_RELIEF_USE_CHOLMOD)
+  GTEST_SKIP() << "built without CHOLMOD: SimplicialLDLT keeps Eigen's own AMD";
+#else
+  namespace RI = CGAL::Relief::internal;
+  using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+  const RI::Sparse A = grid_bilaplacian(40, 1e-3);
+  const RI::Sparse full = A; // Eigen hands the ordering the whole symmetric pattern
+  Permutation order;
+  RI::Cholmod_amd_ordering()(full, order);
+  ASSERT_EQ(order.size(), A.rows());
+  std::vector<int> seen(std::size_t(A.rows()), 0);
+  for(Eigen::Index k = 0; k < order.size(); ++k)
+  {
+    const int i = order.indices()[k];
+    ASSERT_TRUE(i >= 0 && i < A.rows());
+    ++seen[std::size_t(i)];
+  }
+  EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
+  // a fill-reducing order: as sparse a factor as Eigen's AMD gives, far sparser
+  // than the grid's own order; and the same solution
+  const auto factor_entries = [](const auto& ldlt) { return ldlt.matrixL().nestedExpression().nonZeros(); };
+  const Eigen::SimplicialLDLT<RI::Sparse, Eigen::Lower, RI::Cholmod_amd_ordering> ours(A);
+  const Eigen::SimplicialLDLT<RI::Sparse> eigens(A);
+  const Eigen::SimplicialLDLT<RI::Sparse, Eigen::Lower, Eigen::NaturalOrdering<int> > natural(A);
+  ASSERT_EQ(ours.info(), Eigen::Success);
+  EXPECT_LT(double(factor_entries(ours)), 1.1 * double(factor_entries(eigens)));
+  EXPECT_LT(2 * factor_entries(ours), factor_entries(natural));
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1., 2.);
+  const Eigen::VectorXd expected = eigens.solve(b);
+  EXPECT_LT((ours.solve(b) - expected).norm(), 1e-9 * expected.norm());
+  // a matrix CHOLMOD cannot read in place (not compressed) gets Eigen's AMD
+  RI::Sparse uncompressed = full;
+  uncompressed.uncompress();
+  Permutation fallback, eigen_order;
+  RI::Cholmod_amd_ordering()(uncompressed, fallback);
+  Eigen::AMDOrdering<int>()(uncompressed, eigen_order);
+  EXPECT_TRUE(fallback.indices() == eigen_order.indices());
+#endif
+}
+
 TEST(DefaultSolver, AnalysesAPatternAheadOfItsFactorization)
 {
 #if !defined(CGAL_RELIEF_USE_CHOLMOD)

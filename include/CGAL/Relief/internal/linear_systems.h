@@ -56,6 +56,53 @@ using Sparse = Eigen::SparseMatrix<double>;
 /// the refill alternates two). `SimplicialLDLT` likewise keeps the ordering of
 /// its last pattern.
 /// Copies share the factorization, as with `CGAL::Eigen_solver_traits`.
+/// SuiteSparse's AMD (through CHOLMOD) as the ordering of Eigen's
+/// `SimplicialLDLT`. The factors come out as sparse as with Eigen's own AMD
+/// (their factorizations took the same time within 8% on the 15K and 60K
+/// extractions' systems), but Eigen's port takes up to three times as long on
+/// the refill's small bilaplacians: the 15K extraction's region, 2,661
+/// unknowns, 5.8 ms against 2.0 ms, beside a factorization of 4.6 ms.
+/// Eigen passes the whole symmetric pattern; its lower half is read.
+struct Cholmod_amd_ordering
+{
+  template <typename SymmetricMatrix, typename Permutation>
+  void operator()(const SymmetricMatrix& A, Permutation& inverse_permutation) const
+  {
+    static_assert(std::is_same<typename SymmetricMatrix::StorageIndex, int>::value, "CHOLMOD's int interface");
+    const std::size_t n = std::size_t(A.rows());
+    std::vector<int> order(n);
+    bool ordered = false;
+    if(A.isCompressed())
+    {
+      cholmod_common common;
+      cholmod_start(&common);
+      common.print = 0; // a failure falls back to Eigen's ordering below
+      cholmod_sparse pattern{};
+      pattern.nrow = pattern.ncol = n;
+      pattern.nzmax = std::size_t(A.nonZeros());
+      pattern.p = const_cast<int*>(A.outerIndexPtr());
+      pattern.i = const_cast<int*>(A.innerIndexPtr());
+      pattern.stype = -1;
+      pattern.itype = CHOLMOD_INT;
+      pattern.xtype = CHOLMOD_PATTERN;
+      pattern.dtype = CHOLMOD_DOUBLE;
+      pattern.sorted = 1;
+      pattern.packed = 1;
+      ordered = cholmod_amd(&pattern, nullptr, 0, order.data(), &common) != 0;
+      cholmod_finish(&common);
+    }
+    if(!ordered)
+    {
+      Eigen::AMDOrdering<int>()(A, inverse_permutation);
+      return;
+    }
+    // order[k] is the row that comes k-th: Eigen's orderings return that map
+    inverse_permutation.resize(Eigen::Index(n));
+    for(std::size_t k = 0; k < n; ++k)
+      inverse_permutation.indices()[Eigen::Index(k)] = order[k];
+  }
+};
+
 /// Eigen's CHOLMOD factorization that can give its numerical factor back and
 /// keep the analysis, so that a later matrix of the same pattern is factored
 /// without analysing it again.
@@ -122,7 +169,7 @@ public:
       // computed once.
       if(!s.ldlt || !same_pattern(s.ldlt_analysed, M))
       {
-        s.ldlt = std::make_unique<Eigen::SimplicialLDLT<Matrix::EigenType> >();
+        s.ldlt = std::make_unique<Ldlt>();
         s.ldlt->analyzePattern(M);
         s.ldlt_analysed = pattern_of(M);
         ++s.ldlt_analyses;
@@ -244,9 +291,10 @@ private:
   {
     std::vector<Matrix::EigenType::StorageIndex> outer, inner;
   };
+  using Ldlt = Eigen::SimplicialLDLT<Matrix::EigenType, Eigen::Lower, Cholmod_amd_ordering>;
   struct State
   {
-    std::unique_ptr<Eigen::SimplicialLDLT<Matrix::EigenType> > ldlt;
+    std::unique_ptr<Ldlt> ldlt;
     std::unique_ptr<Cholmod_factorization<Matrix::EigenType> > cholmod, other;
     Pattern analysed, other_analysed, ldlt_analysed; // the patterns of `cholmod`, `other` and `ldlt`
     bool factored = false;
