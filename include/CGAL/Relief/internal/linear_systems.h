@@ -32,30 +32,6 @@ namespace internal {
 using Sparse = Eigen::SparseMatrix<double>;
 
 #if defined(CGAL_RELIEF_USE_CHOLMOD)
-/// A model of `SparseLinearAlgebraTraits_d` (the part `solve_pinned` uses) that
-/// factors large systems with CHOLMOD and small ones with Eigen's
-/// `SimplicialLDLT`. CHOLMOD's supernodes turn a large factorization into dense
-/// BLAS blocks; on a small one its analysis and workspace cost more than they
-/// save. Where the two cross depends on the stencil, whose width sets the
-/// factor's fill (`bench_extraction --benchmark_filter=SolverThreshold`, one
-/// factorization and three solves pinned on a plane's border, CHOLMOD's time
-/// over `SimplicialLDLT`'s, both in one run): the bilaplacian (19 nonzeros per
-/// column) 1.71 at 30K nonzeros, 1.07 at 194K, 0.83 at 383K, 0.48 at 1.2M; the
-/// graph Laplacian (7 per column) 1.08 at 25K, 2.41 at 69K, 1.53 at 418K, 1.05
-/// at 855K. By default a system goes to CHOLMOD when its nonzeros times its
-/// nonzeros per column reach 4 10^6 (the bilaplacian from about 210K nonzeros,
-/// the Laplacian from about 570K). CHOLMOD picks
-/// supernodal or simplicial by its own
-/// rule; one fill-reducing ordering is computed, not CHOLMOD's default of
-/// several: AMD, whose analysis is cheap, below ten million nonzeros; METIS
-/// beyond, where its smaller factor is worth its slower analysis (the
-/// bilaplacian at a million vertices, 19M nonzeros: equal total time, 1.35 GB of
-/// factor against 1.9 GB; the Laplacian there, 7M nonzeros: 12.2 s against 8.1 s).
-/// A matrix with the pattern of one of the last two analysed reuses its
-/// analysis (the detail-scale search refactors one pattern with other weights;
-/// the refill alternates two). `SimplicialLDLT` likewise keeps the ordering of
-/// its last pattern.
-/// Copies share the factorization, as with `CGAL::Eigen_solver_traits`.
 /// SuiteSparse's AMD (through CHOLMOD) as the ordering of Eigen's
 /// `SimplicialLDLT`. The factors come out as sparse as with Eigen's own AMD
 /// (their factorizations took the same time within 8% on the 15K and 60K
@@ -120,6 +96,30 @@ public:
   }
 };
 
+/// A model of `SparseLinearAlgebraTraits_d` (the part `solve_pinned` uses) that
+/// factors large systems with CHOLMOD and small ones with Eigen's
+/// `SimplicialLDLT`. CHOLMOD's supernodes turn a large factorization into dense
+/// BLAS blocks; on a small one its analysis and workspace cost more than they
+/// save. Where the two cross depends on the stencil, whose width sets the
+/// factor's fill (`bench_extraction --benchmark_filter=SolverThreshold`, one
+/// factorization and three solves pinned on a plane's border, CHOLMOD's time
+/// over `SimplicialLDLT`'s, both in one run): the bilaplacian (19 nonzeros per
+/// column) 1.71 at 30K nonzeros, 1.07 at 194K, 0.83 at 383K, 0.48 at 1.2M; the
+/// graph Laplacian (7 per column) 1.08 at 25K, 2.41 at 69K, 1.53 at 418K, 1.05
+/// at 855K. By default a system goes to CHOLMOD when its nonzeros times its
+/// nonzeros per column reach 4 10^6 (the bilaplacian from about 210K nonzeros,
+/// the Laplacian from about 570K). CHOLMOD picks
+/// supernodal or simplicial by its own
+/// rule; one fill-reducing ordering is computed, not CHOLMOD's default of
+/// several: AMD, whose analysis is cheap, below ten million nonzeros; METIS
+/// beyond, where its smaller factor is worth its slower analysis (the
+/// bilaplacian at a million vertices, 19M nonzeros: equal total time, 1.35 GB of
+/// factor against 1.9 GB; the Laplacian there, 7M nonzeros: 12.2 s against 8.1 s).
+/// A matrix with the pattern of one of the last two analysed reuses its
+/// analysis (the detail-scale search refactors one pattern with other weights;
+/// the refill alternates two). `SimplicialLDLT` likewise keeps the ordering of
+/// its last pattern, SuiteSparse's AMD (Cholmod_amd_ordering).
+/// Copies share the factorization, as with `CGAL::Eigen_solver_traits`.
 class Cholmod_solver
 {
 public:
