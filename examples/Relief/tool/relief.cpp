@@ -809,7 +809,7 @@ int run_distortion(int argc, char** argv)
 /// above its mmap threshold (at most 32 MB) back to the kernel, and the next
 /// stage then faults in every page again. 1 GB keeps the largest buffer of a
 /// million-vertex extraction (the base's factor, 646 MB). Measured: a textured
-/// 250,000-vertex mesh 45.8 to 38.2 s (980K page faults to 230K), pizza.obj
+/// 250,000-vertex mesh 45.8 to 38.2 s (980K page faults to 227K), pizza.obj
 /// 3.65 to 3.34 s, bumpy-cube.obj 6.2 to 5.6 s; the peak memory grows by at
 /// most 8% (a million vertices, where every page is touched once anyway).
 /// Allocator settings in the environment (MALLOC_*_ or GLIBC_TUNABLES) win.
