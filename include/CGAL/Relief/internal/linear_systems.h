@@ -34,7 +34,7 @@ using Sparse = Eigen::SparseMatrix<double>;
 #if defined(CGAL_RELIEF_USE_CHOLMOD)
 /// SuiteSparse's AMD (through CHOLMOD) as the ordering of Eigen's
 /// `SimplicialLDLT`. The factors come out as sparse as with Eigen's own AMD
-/// (their factorizations took the same time within 8% on the 15K and 60K
+/// (their factorizations took the same time within 12% on the 15K and 60K
 /// extractions' systems), but Eigen's port takes up to three times as long on
 /// the refill's small bilaplacians: the 15K extraction's region, 2,661
 /// unknowns, 5.8 ms against 2.0 ms, beside a factorization of 4.6 ms.
