@@ -275,11 +275,13 @@ TEST(SmoothNormals, CoarseSamplingAtTheReferenceSamplingFiltersMeans)
     const I::Mesh_arrays& m = c.arrays;
     const double scale = I::effective_smoothing_scale(m, 0.);
     ASSERT_EQ(I::coarse_smoothing_radius(m, scale), 0);
-    ASSERT_EQ(I::coarse_smoothing_radius(m, scale, true), 1);
-    // 15 seeds per cut-off wavelength at least
-    EXPECT_EQ(I::coarse_smoothing_radius(m, 44. * m.mean_edge_length, true), 0);
-    EXPECT_EQ(I::coarse_smoothing_radius(m, 46. * m.mean_edge_length, true), 1);
     I::Coarse_sampling own;
+    // 15 seeds per cut-off wavelength at least
+    EXPECT_EQ(I::coarse_sampling_for(m, 44. * m.mean_edge_length, nullptr, own, true), nullptr);
+    const I::Coarse_sampling* at_46 = I::coarse_sampling_for(m, 46. * m.mean_edge_length, nullptr, own, true);
+    ASSERT_NE(at_46, nullptr);
+    EXPECT_TRUE(at_46->low_pass_of_means);
+    EXPECT_EQ(I::coarse_sampling_for(m, scale, nullptr, own, false), nullptr);
     const I::Coarse_sampling* sampling = I::coarse_sampling_for(m, scale, nullptr, own, true);
     ASSERT_NE(sampling, nullptr);
     EXPECT_TRUE(sampling->low_pass_of_means);

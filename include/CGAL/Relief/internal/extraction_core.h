@@ -251,7 +251,7 @@ Solve_status smoothed_surface_normals_on_mesh(const Mesh_arrays& m, double scale
 }
 
 /// Whether the cut-off `scale` spans the 45 edge lengths that a sampling of
-/// one-ring balls needs (see coarse_smoothing_radius()).
+/// one-ring balls needs (see coarse_sampling_for()).
 inline bool wide_enough_for_means(const Mesh_arrays& m, double scale)
 {
   return m.mean_edge_length > 0. && scale >= 45. * m.mean_edge_length;
@@ -266,39 +266,36 @@ inline bool wide_enough_for_means(const Mesh_arrays& m, double scale)
 /// Seeds 2 r + 1 to about 3 r rings apart stay within two such spacings (or
 /// two hundredths of the cut-off, whichever is smaller; the default cut-off is
 /// 100 reference spacings) for r = 2 k / 3, with k edge lengths per spacing.
-///
-/// With `at_reference_sampling`, a mesh no finer than the reference sampling
-/// gets balls of one ring too, seeds about 3 rings (3 spacings) apart, when the
-/// cut-off spans at least 45 edge lengths: 15 seeds per cut-off wavelength, over
-/// which the linear interpolation of a sine errs by (pi / 15)^2 / 8 < 0.6% of its
-/// amplitude (with 12, at 37 edge lengths, the detail search missed the noise
-/// of six noisy cases of 3,600 vertices). Smoothing a 15K-vertex disc then took
-/// 0.018 s instead of 0.25 s (see coarse_sampling_for()). The refill's position
-/// rounds need seeds within two spacings (on such seeds the spheres of the
-/// suite ran out of rounds), so they keep the rule above. Where that sampling's
-/// normals would decide what the fine solve's decide otherwise (a surface not
-/// coherent as it is, no relief found), the fine solve is run instead (see
-/// extract_at_scale() and extract_core()).
-inline int coarse_smoothing_radius(const Mesh_arrays& m, double scale, bool at_reference_sampling = false)
+inline int coarse_smoothing_radius(const Mesh_arrays& m, double scale)
 {
   if(!(m.mean_edge_length > 0.))
     return 0;
   const double spacing = std::min(reference_spacing(m), scale / 100.);
-  const int radius = int(std::min(std::floor(2. * spacing / m.mean_edge_length + 1e-9), 1e6)) / 3;
-  if(radius == 0 && at_reference_sampling && wide_enough_for_means(m, scale))
-    return 1;
-  return radius;
+  return int(std::min(std::floor(2. * spacing / m.mean_edge_length + 1e-9), 1e6)) / 3;
 }
 
 /// The coarse sampling on which eq. (1) with cut-off `scale` is solved over `m`:
 /// `given` when there is one, else built into `own` when the mesh is finer than
 /// the cut-off needs (see coarse_smoothing_radius()); null when it is not. The
 /// stages after eq. (1) work on the same sampling of the same surface.
-/// A sampling built `at_reference_sampling` whose seeds lie farther apart than
-/// the rule's low-passes the means of its aggregates: a texture a few spacings
-/// long, sampled every 3 spacings, aliases to long waves that eq. (1) passes
-/// (two textured cases of the scan suite lost their relief, a closed sphere all
-/// but a fifth of it), and the mean over a ball of one ring is its prefilter.
+///
+/// With `at_reference_sampling`, a mesh no finer than the reference sampling
+/// (radius 0 by the rule) gets balls of one ring, seeds about 3 rings (3
+/// spacings) apart, when the cut-off spans at least 45 edge lengths: 15 seeds
+/// per cut-off wavelength, over which the linear interpolation of a sine errs by
+/// (pi / 15)^2 / 8 < 0.6% of its amplitude (with 12, at 37 edge lengths, the
+/// detail search missed the noise of six noisy cases of 3,600 vertices).
+/// Smoothing a 15K-vertex disc then took 0.018 s instead of 0.25 s. The
+/// refill's position rounds need seeds within two spacings (on such seeds the
+/// spheres of the suite ran out of rounds), so they keep the rule. Where that
+/// sampling's normals would decide what the fine solve's decide otherwise (a
+/// surface not coherent as it is, no relief found), the fine solve is run
+/// instead (see extract_at_scale() and extract_core()). Such a sampling, whose
+/// seeds lie farther apart than the rule's, low-passes the means of its
+/// aggregates: a texture a few spacings long, sampled every 3 spacings, aliases
+/// to long waves that eq. (1) passes (two textured cases of the scan suite lost
+/// their relief, a closed sphere all but a fifth of it), and the mean over a
+/// ball of one ring is its prefilter.
 inline const Coarse_sampling* coarse_sampling_for(const Mesh_arrays& m, double scale, const Coarse_sampling* given,
                                                   Coarse_sampling& own, bool at_reference_sampling = false)
 {
@@ -1676,7 +1673,7 @@ struct Extraction_output
   double smoothing_scale = 0.;      // cut-off of eq. (1) that gave this result
   bool anchored_on_reliable = false; // a closed part was anchored on its background patch
   bool coherent_surface = false;     // half of it reliable as it is: the detail scale was not searched
-  bool on_reference_sampling = false; // the input's eq. (1) was solved on the sampling of coarse_smoothing_radius()
+  bool on_reference_sampling = false; // the input's eq. (1) was solved on the sampling of one-ring balls (see coarse_sampling_for())
   std::vector<int> components;      // 1, 2, ... per separate relief (largest first), 0 background
   int number_of_components = 0;
   std::vector<Component_summary> component_summaries; // one per component, in id order

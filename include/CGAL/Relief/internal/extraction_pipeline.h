@@ -479,7 +479,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   };
   std::vector<Vec3> smoothed_normals;
   // eq. (1)'s coarse sampling of the input, if any, built when first needed; at
-  // the reference sampling too (see coarse_smoothing_radius())
+  // the reference sampling too (see coarse_sampling_for())
   Coarse_sampling input_sampling;
   const Coarse_sampling* input_sampling_used = nullptr;
   // the vertices that stay reliable on the surface as it is, when the detail

@@ -448,12 +448,6 @@ Sparse ring_operator_normal_product(const Mesh_arrays& m, const Diagonal& diagon
     s.seen.assign(std::size_t(n), -1);
     return s;
   };
-  // the entries of a block of columns: their counts, then their rows and values in order
-  struct Block
-  {
-    std::vector<int> count, rows;
-    std::vector<double> values;
-  };
   // the rows of column i, sorted, in s.rows, and their entries in s.sum
   const auto sum_column = [&](int i, Scratch& s) {
     const std::size_t ui = std::size_t(i);
@@ -510,6 +504,12 @@ Sparse ring_operator_normal_product(const Mesh_arrays& m, const Diagonal& diagon
     A.finalize();
     return A;
   }
+  // the entries of a block of columns: their counts, then their rows and values in order
+  struct Block
+  {
+    std::vector<int> count, rows;
+    std::vector<double> values;
+  };
   // Windows of blocks bound the entries held beside the matrix; each block's
   // entries are copied to their place in its storage (counted by then) in parallel.
   constexpr int block_columns = 1024, window_blocks = 64;
