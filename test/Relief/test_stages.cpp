@@ -29,6 +29,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <thread>
 
 namespace RS = Relief_synthetic;
 namespace RP = CGAL::Relief::parameters;
@@ -1094,6 +1095,48 @@ TEST(DefaultSolver, OrdersItsSmallSystemsByTheAmdOfSuiteSparse)
   RI::Cholmod_amd_ordering()(uncompressed, fallback);
   Eigen::AMDOrdering<int>()(uncompressed, eigen_order);
   EXPECT_TRUE(fallback.indices() == eigen_order.indices());
+#endif
+}
+
+TEST(DefaultSolver, RunsCholmodsCopyLoopsOnTheCallingThreadAndRestoresItsOpenMPSettings)
+{
+#if !defined(CGAL_RELIEF_FINDS_OPENMP_RUNTIME)
+  GTEST_SKIP() << "built without CHOLMOD or without dlsym: there are no OpenMP loops to bound";
+#else
+  namespace RI = CGAL::Relief::internal;
+  using Guard = RI::Cholmod_loops_on_calling_thread;
+  if(!Guard::finds_openmp_runtime())
+    GTEST_SKIP() << "no OpenMP runtime in this process (a CHOLMOD built without OpenMP): the guard does nothing";
+  const auto get_dynamic = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_dynamic"));
+  const auto set_dynamic = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_dynamic"));
+  const auto get_max_threads = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_threads"));
+  const auto set_num_threads = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_num_threads"));
+  ASSERT_TRUE(get_dynamic && set_dynamic && get_max_threads && set_num_threads);
+  const int dynamic_at_start = get_dynamic(), threads_at_start = get_max_threads();
+  set_dynamic(0);
+  set_num_threads(3);
+  int other_thread_before = 0, other_thread_during = 0;
+  std::thread([&] { other_thread_before = get_max_threads(); }).join();
+  {
+    const Guard guard;
+    EXPECT_EQ(get_dynamic(), 1);
+    EXPECT_EQ(get_max_threads(), 1);
+    // the settings are the calling thread's own
+    std::thread([&] { other_thread_during = get_max_threads(); }).join();
+    EXPECT_EQ(other_thread_during, other_thread_before);
+  }
+  EXPECT_EQ(get_dynamic(), 0);
+  EXPECT_EQ(get_max_threads(), 3);
+  // a CHOLMOD factorization leaves them as they were
+  using Solver = RI::Cholmod_solver;
+  Solver cholmod(0);
+  double d = 0.;
+  ASSERT_TRUE(cholmod.factor(Solver::Matrix(grid_bilaplacian(30, 1e-3)), d));
+  EXPECT_TRUE(cholmod.used_cholmod());
+  EXPECT_EQ(get_dynamic(), 0);
+  EXPECT_EQ(get_max_threads(), 3);
+  set_num_threads(threads_at_start);
+  set_dynamic(dynamic_at_start);
 #endif
 }
 

@@ -17,6 +17,10 @@
 #include <Eigen/SparseCholesky>
 #if defined(CGAL_RELIEF_USE_CHOLMOD)
 #include <Eigen/CholmodSupport>
+#if defined(__unix__) || defined(__APPLE__)
+#include <dlfcn.h>
+#define CGAL_RELIEF_FINDS_OPENMP_RUNTIME
+#endif
 #endif
 
 #include <algorithm>
@@ -77,6 +81,76 @@ struct Cholmod_amd_ordering
     for(std::size_t k = 0; k < n; ++k)
       inverse_permutation.indices()[Eigen::Index(k)] = order[k];
   }
+};
+
+/// CHOLMOD's supernodal factorization clears and fills each supernode in
+/// OpenMP loops of as many threads as CHOLMOD was built for (4 in Debian's),
+/// whatever the cores and whatever else runs. On 2 cores, with the refill's
+/// integration on the other one, each of those loops waits for threads that
+/// have no core: the 60K extraction's cotangent system took 80 ms with them
+/// and 65 ms without. While it lives, this guard has the OpenMP runtime give
+/// the loops of the calling thread one thread (its own dyn-var and
+/// nthreads-var, which bound a num_threads clause), and then restores both.
+/// The loops copy; the arithmetic is BLAS's, whose threads it leaves alone.
+/// It looks the runtime up in the process (CHOLMOD brings it), so nothing
+/// links to OpenMP; without one it does nothing.
+class Cholmod_loops_on_calling_thread
+{
+public:
+  Cholmod_loops_on_calling_thread()
+  {
+    const Runtime& r = runtime();
+    if(!r.found())
+      return;
+    m_dynamic = r.get_dynamic();
+    m_threads = r.get_max_threads();
+    r.set_dynamic(1);
+    r.set_num_threads(1);
+    m_restore = true;
+  }
+  ~Cholmod_loops_on_calling_thread()
+  {
+    if(!m_restore)
+      return;
+    const Runtime& r = runtime();
+    r.set_num_threads(m_threads);
+    r.set_dynamic(m_dynamic);
+  }
+  Cholmod_loops_on_calling_thread(const Cholmod_loops_on_calling_thread&) = delete;
+  Cholmod_loops_on_calling_thread& operator=(const Cholmod_loops_on_calling_thread&) = delete;
+
+  /// Whether an OpenMP runtime was found in the process.
+  static bool finds_openmp_runtime() { return runtime().found(); }
+
+private:
+  struct Runtime
+  {
+    int (*get_dynamic)() = nullptr;
+    void (*set_dynamic)(int) = nullptr;
+    int (*get_max_threads)() = nullptr;
+    void (*set_num_threads)(int) = nullptr;
+    bool found() const
+    {
+      return get_dynamic != nullptr && set_dynamic != nullptr && get_max_threads != nullptr &&
+             set_num_threads != nullptr;
+    }
+  };
+  static const Runtime& runtime()
+  {
+    static const Runtime r = [] {
+      Runtime found;
+#if defined(CGAL_RELIEF_FINDS_OPENMP_RUNTIME)
+      found.get_dynamic = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_dynamic"));
+      found.set_dynamic = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_dynamic"));
+      found.get_max_threads = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_threads"));
+      found.set_num_threads = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_num_threads"));
+#endif
+      return found;
+    }();
+    return r;
+  }
+  int m_dynamic = 0, m_threads = 1;
+  bool m_restore = false;
 };
 
 /// Eigen's CHOLMOD factorization that can give its numerical factor back and
@@ -181,7 +255,10 @@ public:
     }
     if(!analysed_for(M, nonzeros))
       return false;
-    s.cholmod->factorize(M);
+    {
+      const Cholmod_loops_on_calling_thread copies_on_this_thread;
+      s.cholmod->factorize(M);
+    }
     s.factored = s.cholmod->info() == Eigen::Success;
     return s.factored;
   }
