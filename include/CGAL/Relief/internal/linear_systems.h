@@ -178,13 +178,18 @@ public:
 /// factor's fill (`bench_extraction --benchmark_filter=SolverThreshold`, one
 /// factorization and three solves pinned on a plane's border, CHOLMOD's time
 /// over `SimplicialLDLT`'s, both in one run): the bilaplacian (19 nonzeros per
-/// column) 1.71 at 30K nonzeros, 1.07 at 194K, 0.83 at 383K, 0.48 at 1.2M; the
-/// graph Laplacian (7 per column) 1.08 at 25K, 2.41 at 69K, 1.53 at 418K, 1.05
-/// at 855K. By default a system goes to CHOLMOD when its nonzeros times its
-/// nonzeros per column reach 4 10^6 (the bilaplacian from about 210K nonzeros,
-/// the Laplacian from about 570K). CHOLMOD picks
-/// supernodal or simplicial by its own
-/// rule; one fill-reducing ordering is computed, not CHOLMOD's default of
+/// column) 1.45 at 30K nonzeros, 1.12 at 69K, 0.71 at 194K, 0.52 at 383K, 0.41
+/// at 1.2M; the graph Laplacian (7 per column) 1.10 at 25K, 2.20 at 69K, 1.40 at
+/// 278K, 1.26 at 418K, 0.93 at 855K. There the bilaplacian crosses at about
+/// 90K nonzeros. But that loop factors one pattern again and again, and an
+/// extraction factors each system once, into fresh memory: sent to CHOLMOD
+/// from there, the 60K extraction's eq. (1) system (133K nonzeros) made its
+/// smoothing slower, 0.052 against 0.049 s (medians of ten, two alternating
+/// runs), though faster with glibc keeping freed memory (43 against 50 ms).
+/// By default a system goes to CHOLMOD when its nonzeros times its nonzeros
+/// per column reach 4 10^6 (the bilaplacian from about 210K nonzeros, the
+/// Laplacian from about 570K). CHOLMOD picks supernodal or simplicial by its
+/// own rule; one fill-reducing ordering is computed, not CHOLMOD's default of
 /// several: AMD, whose analysis is cheap, below ten million nonzeros; METIS
 /// beyond, where its smaller factor is worth its slower analysis (the
 /// bilaplacian at a million vertices, 19M nonzeros: equal total time, 1.35 GB of
