@@ -801,8 +801,6 @@ int run_distortion(int argc, char** argv)
   return EXIT_OK;
 }
 
-} // namespace
-
 /// Keeps the memory the stages free in the process. Each stage frees buffers
 /// of tens to hundreds of MB that the next one allocates again (factors,
 /// matrices, the textured refill's systems every round); glibc hands blocks
@@ -824,6 +822,8 @@ void keep_freed_memory()
   mallopt(M_TRIM_THRESHOLD, one_gigabyte);
 #endif
 }
+
+} // namespace
 
 int main(int argc, char** argv)
 {
