@@ -3,7 +3,8 @@
 //
 // Speed of extraction against what a user would compare it with, on the same
 // generated meshes (a disc on a plane, irregular sampling) of 15K, 60K, 250K and
-// 1M vertices:
+// 1M vertices, and the first three on the same disc on a sphere's patch at 15K
+// and 60K (`...Sphere`):
 //   Extraction        extract_relief(), with the seconds of each stage and the IoU and
 //                     base error (over the relief height) of its result as counters
 //   LaplacianLDLT     one SimplicialLDLT factorization and solve (3 right-hand sides)
@@ -51,14 +52,14 @@ struct Scene
   std::vector<V> region; // the true relief grown by two rings
 };
 
-const Scene& scene(int side)
+const Scene& scene(int side, RS::Base base = RS::Base::plane)
 {
-  static std::map<int, std::unique_ptr<Scene> > scenes;
-  auto& s = scenes[side];
+  static std::map<std::pair<int, RS::Base>, std::unique_ptr<Scene> > scenes;
+  auto& s = scenes[{side, base}];
   if(!s)
   {
     s = std::make_unique<Scene>();
-    s->truth = RS::generate(RS::labelled_case(RS::Base::plane, RS::Shape::disc, false, side));
+    s->truth = RS::generate(RS::labelled_case(base, RS::Shape::disc, false, side));
     const Mesh& m = s->truth.mesh;
     std::vector<char> in(m.number_of_vertices(), 0);
     for(auto v : m.vertices())
@@ -79,9 +80,9 @@ const Scene& scene(int side)
   return *s;
 }
 
-void BM_Extraction(benchmark::State& state)
+void extraction(benchmark::State& state, RS::Base base)
 {
-  const RS::Ground_truth& truth = scene(int(state.range(0))).truth;
+  const RS::Ground_truth& truth = scene(int(state.range(0)), base).truth;
   const Mesh& m = truth.mesh;
   CGAL::Relief::Extraction_result<Mesh> r;
   for(auto _ : state)
@@ -105,9 +106,9 @@ void BM_Extraction(benchmark::State& state)
   state.counters["s_refine"] = times.refine;
 }
 
-void BM_LaplacianLDLT(benchmark::State& state)
+void laplacian_ldlt(benchmark::State& state, RS::Base base)
 {
-  const Mesh& m = scene(int(state.range(0))).truth.mesh;
+  const Mesh& m = scene(int(state.range(0)), base).truth.mesh;
   for(auto _ : state)
   {
     // unknowns: the interior vertices; the boundary is fixed at its position
@@ -146,9 +147,9 @@ void BM_LaplacianLDLT(benchmark::State& state)
   state.counters["vertices"] = double(m.number_of_vertices());
 }
 
-void BM_FairKnownRegion(benchmark::State& state)
+void fair_known_region(benchmark::State& state, RS::Base base)
 {
-  const Scene& s = scene(int(state.range(0)));
+  const Scene& s = scene(int(state.range(0)), base);
   for(auto _ : state)
   {
     state.PauseTiming();
@@ -160,6 +161,15 @@ void BM_FairKnownRegion(benchmark::State& state)
   state.counters["vertices"] = double(s.truth.mesh.number_of_vertices());
   state.counters["region"] = double(s.region.size());
 }
+
+void BM_Extraction(benchmark::State& state) { extraction(state, RS::Base::plane); }
+void BM_LaplacianLDLT(benchmark::State& state) { laplacian_ldlt(state, RS::Base::plane); }
+void BM_FairKnownRegion(benchmark::State& state) { fair_known_region(state, RS::Base::plane); }
+// The same disc on a patch of a sphere, whose normals vary around the relief:
+// the normal fills then need their systems (over a flat background they do not).
+void BM_ExtractionSphere(benchmark::State& state) { extraction(state, RS::Base::sphere); }
+void BM_LaplacianLDLTSphere(benchmark::State& state) { laplacian_ldlt(state, RS::Base::sphere); }
+void BM_FairKnownRegionSphere(benchmark::State& state) { fair_known_region(state, RS::Base::sphere); }
 
 void BM_SmoothShapeStep(benchmark::State& state)
 {
@@ -237,6 +247,10 @@ BENCHMARK(BM_Extraction) RELIEF_SIZES;
 BENCHMARK(BM_LaplacianLDLT) RELIEF_SIZES;
 BENCHMARK(BM_FairKnownRegion) RELIEF_SIZES;
 BENCHMARK(BM_SmoothShapeStep) RELIEF_SIZES;
+#define RELIEF_SMALL_SIZES ->Arg(122)->Arg(245)->Unit(benchmark::kSecond)->Iterations(1)
+BENCHMARK(BM_ExtractionSphere) RELIEF_SMALL_SIZES;
+BENCHMARK(BM_LaplacianLDLTSphere) RELIEF_SMALL_SIZES;
+BENCHMARK(BM_FairKnownRegionSphere) RELIEF_SMALL_SIZES;
 BENCHMARK(BM_BilaplacianAssembly)->ArgsProduct({{122, 245, 500, 1000}, {1, 0}})->Unit(benchmark::kMillisecond);
 
 } // namespace

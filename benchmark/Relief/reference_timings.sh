@@ -19,7 +19,7 @@ trap 'rm -rf "$tmp"' EXIT
 # in random order. The larger sizes run once.
 bench="$build/benchmark/Relief/bench_extraction"
 timed='BM_(Extraction|LaplacianLDLT|FairKnownRegion|SmoothShapeStep)'
-"$bench" --benchmark_filter="^$timed/(122|245)/" --benchmark_repetitions=5 \
+"$bench" --benchmark_filter="^$timed(Sphere)?/(122|245)/" --benchmark_repetitions=5 \
   --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
   --benchmark_out="$tmp/small.json" --benchmark_out_format=json
 "$bench" --benchmark_filter="^$timed/(500|1000)/" --benchmark_out="$tmp/large.json" --benchmark_out_format=json

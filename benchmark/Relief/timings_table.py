@@ -19,6 +19,24 @@ REFERENCES = [("LaplacianLDLT", "LDLT of L"), ("FairKnownRegion", "PMP::fair, kn
               ("SmoothShapeStep", "PMP::smooth_shape, 1 step")]
 
 
+def print_table(runs, sides, suffix):
+    """One row per size of the benchmarks whose names end with `suffix`."""
+    print("| vertices | extraction | smooth normals | base | heights | refine | LDLT of L | fair, known region "
+          "| smooth_shape step | extraction / LDLT | extraction / fair | IoU | base error |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for side in sides:
+        r = {k[:len(k) - len(suffix)]: v for k, v in runs[side].items() if suffix == "" or k.endswith(suffix)}
+        if "Extraction" not in r:
+            continue
+        ext, b = r["Extraction"]
+        row = ["{:,}".format(int(b["vertices"])), "%.3f s" % ext]
+        row += ["%.3f s" % b[s] for s in STAGES]
+        row += ["%.3f s" % r[k][0] if k in r else "-" for k, _ in REFERENCES]
+        row += ["%.2fx" % (ext / r[k][0]) if k in r else "-" for k in ("LaplacianLDLT", "FairKnownRegion")]
+        row += ["%.4f" % b["iou"] if "iou" in b else "-", "%.2f%%" % (100. * b["base_error"]) if "base_error" in b else "-"]
+        print("| " + " | ".join(row) + " |")
+
+
 def main():
     runs = {}
     medians = set()
@@ -35,23 +53,17 @@ def main():
             seconds = b["real_time"] * {"s": 1., "ms": 1e-3, "us": 1e-6, "ns": 1e-9}[b["time_unit"]]
             runs.setdefault(side, {})[name] = (seconds, b)
     sides = sorted(runs)
-    print("| vertices | extraction | smooth normals | base | heights | refine | LDLT of L | fair, known region "
-          "| smooth_shape step | extraction / LDLT | extraction / fair | IoU | base error |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for side in sides:
-        r = runs[side]
-        ext, b = r["Extraction"]
-        row = ["{:,}".format(int(b["vertices"])), "%.3f s" % ext]
-        row += ["%.3f s" % b[s] for s in STAGES]
-        row += ["%.3f s" % r[k][0] if k in r else "-" for k, _ in REFERENCES]
-        row += ["%.2fx" % (ext / r[k][0]) if k in r else "-" for k in ("LaplacianLDLT", "FairKnownRegion")]
-        row += ["%.4f" % b["iou"] if "iou" in b else "-", "%.2f%%" % (100. * b["base_error"]) if "base_error" in b else "-"]
-        print("| " + " | ".join(row) + " |")
+    print_table(runs, sides, "")
     if len(sides) >= 2 and all("Extraction" in runs[s] for s in sides[-2:]):
         a, b = (runs[s]["Extraction"][0] for s in sides[-2:])
         print("\nGrowth of the extraction from %s to %s vertices: %.2fx" %
               tuple(["{:,}".format(int(runs[s]["Extraction"][1]["vertices"])) for s in sides[-2:]] + [b / a]))
     print("\nPeak resident memory of the extraction run at the largest size: %.0f MB" % (int(sys.argv[2]) / 1024.))
+    curved = [s for s in sides if "ExtractionSphere" in runs[s]]
+    if curved:
+        print("\nThe same disc on a patch of a sphere (its normals vary around the relief, so the normal fills solve "
+              "their systems; over the plane they are the background's normal and need none):\n")
+        print_table(runs, curved, "Sphere")
 
     plt.figure(figsize=(6.4, 4.2))
     for key, label in [("Extraction", "extraction (whole pipeline)")] + REFERENCES:

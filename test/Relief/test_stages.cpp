@@ -1213,9 +1213,10 @@ TEST(FillBaseSurface, PositionsGivenStartTheSecondFillBesideTheFirstIntegration)
     ASSERT_TRUE(RI::fill_base_core(m, region, beside, started_beside, false, nullptr, &fixed, &normals_beside, 0,
                                    &positions)
                   .success);
+    // over the plane's flat background the second fill needs no system
     const bool plane = b == RS::Base::plane;
-    EXPECT_EQ(after.number_of_factorizations(), 1u) << RS::name(b);
-    EXPECT_EQ(started_beside.number_of_factorizations(), plane ? 1u : 2u) << RS::name(b);
+    EXPECT_EQ(after.number_of_factorizations(), plane ? 0u : 1u) << RS::name(b);
+    EXPECT_EQ(started_beside.number_of_factorizations(), plane ? 0u : 2u) << RS::name(b);
     double apart = 0.;
     for(std::size_t v = 0; v < in_turn.size(); ++v)
       apart = std::max(apart, (in_turn[v] - beside[v]).norm());
@@ -1225,6 +1226,71 @@ TEST(FillBaseSurface, PositionsGivenStartTheSecondFillBesideTheFirstIntegration)
       EXPECT_EQ(apart, 0.) << RS::name(b);
     EXPECT_NE(in_turn, m.points) << RS::name(b);
   }
+#endif
+}
+
+TEST(FillBaseSurface, CommonPinnedRowIsTheOneVectorOfThePinnedRowsOrZero)
+{
+  namespace RI = CGAL::Relief::internal;
+  Eigen::MatrixXd normals(4, 3);
+  normals << 0., 0., 1., 0.6, 0.8, 0., 0., 0., 1., 0., 0., 1.;
+  const std::vector<char> pinned = {1, 0, 1, 1};
+  // the free row does not count
+  EXPECT_EQ(RI::common_pinned_row(normals, pinned), RI::Vec3(0., 0., 1.));
+  // a pinned row off by more than 1e-9 of the vector's length breaks it
+  normals(3, 0) = 1e-8;
+  EXPECT_EQ(RI::common_pinned_row(normals, pinned), RI::Vec3::Zero());
+  normals(3, 0) = 1e-10;
+  EXPECT_EQ(RI::common_pinned_row(normals, pinned), RI::Vec3(0., 0., 1.));
+  normals(3, 0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(RI::common_pinned_row(normals, pinned), RI::Vec3::Zero());
+  EXPECT_EQ(RI::common_pinned_row(normals, std::vector<char>(4, 0)), RI::Vec3::Zero());
+}
+
+TEST(FillBaseSurface, FlatBackgroundFillsItsNormalWithoutASystem)
+{
+#if !defined(CGAL_RELIEF_USE_CHOLMOD)
+  GTEST_SKIP() << "counts the factorizations of the CHOLMOD solver, which this build does not have";
+#else
+  // Pinned on one normal, both normal fills are that normal: no factorization,
+  // and the base is the one of the fills solved when a background vertex
+  // beside the region stands a millionth of the relief's height off the plane.
+  namespace RI = CGAL::Relief::internal;
+  using Solver = RI::Cholmod_solver;
+  const RS::Ground_truth g = make_case(RS::Base::plane, RS::Shape::domes, false, true, 60);
+  const RI::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+  const RI::Mesh_arrays& m = c.arrays;
+  const std::vector<char> region = refill_region(g, c);
+  std::vector<RI::Vec3> flat = m.points;
+  Solver on_flat(0);
+  ASSERT_TRUE(RI::fill_base_core(m, region, flat, on_flat).success);
+  EXPECT_EQ(on_flat.number_of_factorizations(), 0u);
+
+  RI::Mesh_arrays lifted = m;
+  std::size_t beside = m.number_of_vertices();
+  for(std::size_t v = 0; v < m.number_of_vertices() && beside == m.number_of_vertices(); ++v)
+    if(!region[v] && !m.on_border[v])
+      for(std::size_t k = m.ring_begin[v]; k < m.ring_begin[v + 1]; ++k)
+        if(region[m.ring[k]])
+        {
+          beside = v;
+          break;
+        }
+  ASSERT_LT(beside, m.number_of_vertices());
+  lifted.points[beside].z() += 1e-6 * g.relief_height;
+  std::vector<RI::Vec3> solved = lifted.points;
+  Solver on_lifted(0);
+  ASSERT_TRUE(RI::fill_base_core(lifted, region, solved, on_lifted).success);
+  EXPECT_EQ(on_lifted.number_of_factorizations(), 2u);
+  double apart = 0., moved = 0.;
+  for(std::size_t v = 0; v < flat.size(); ++v)
+  {
+    apart = std::max(apart, (flat[v] - solved[v]).norm());
+    moved = std::max(moved, (flat[v] - m.points[v]).norm());
+  }
+  EXPECT_LE(apart, 1e-4 * g.relief_height);
+  // the fill did replace the relief
+  EXPECT_GE(moved, 0.5 * g.relief_height);
 #endif
 }
 

@@ -837,6 +837,32 @@ inline bool same_footprint(const Mesh_arrays& m, const std::vector<Vec3>& points
   return true;
 }
 
+/// The one vector that the rows of `normals` at the `pinned` vertices all are,
+/// to 1e-9 of its length (as in same_footprint(), below what a solve carries);
+/// zero when they differ. A fill pinned on it by an operator that vanishes on
+/// constants (as the Laplacians and bilaplacians here do) is that vector, so it
+/// needs no system: over a flat background, which height maps, CAD models and
+/// stamped plates have around their reliefs.
+inline Vec3 common_pinned_row(const Eigen::MatrixXd& normals, const std::vector<char>& pinned)
+{
+  Vec3 common = Vec3::Zero();
+  bool first = true;
+  for(std::size_t i = 0; i < pinned.size(); ++i)
+    if(pinned[i])
+    {
+      const Vec3 row = normals.row(Eigen::Index(i)).transpose();
+      if(first)
+      {
+        common = row;
+        first = false;
+      }
+      // written so that a value that is not finite differs
+      else if(!((row - common).norm() <= 1e-9 * common.norm()))
+        return Vec3::Zero();
+    }
+  return common;
+}
+
 /// Replaces the base inside `region` by a surface that continues the base
 /// around it. The normals are filled first: inside the region they minimise
 /// ||L N||^2 with the normals around it fixed (eq. (3) with the region as the
@@ -910,7 +936,15 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   if(!given_normals)
   {
     solved_normals = to_matrix(vertex_normals(m, base));
-    status = solve_pinned(region_bilaplacian(), Eigen::MatrixXd(), pinned, solved_normals, solver);
+    const Vec3 flat_normal = common_pinned_row(solved_normals, pinned);
+    if(flat_normal.squaredNorm() > 0.)
+    {
+      for(std::size_t i = 0; i < n; ++i)
+        if(!pinned[i])
+          solved_normals.row(Eigen::Index(i)) = flat_normal.transpose();
+    }
+    else
+      status = solve_pinned(region_bilaplacian(), Eigen::MatrixXd(), pinned, solved_normals, solver);
     if(!status.success)
       return status;
   }
@@ -951,9 +985,21 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     // the second fill's pinned normals: the same for a fill made again
     const Eigen::MatrixXd pinned_normals =
       second_fill ? to_matrix(max_weighted_vertex_normals(m, input)) : Eigen::MatrixXd();
+    // Pinned on one normal, the second fill is that normal: at 60K vertices on
+    // a plane, its factorization took 50 to 65 ms of the extraction's 160.
+    const Vec3 flat_normal = second_fill ? common_pinned_row(pinned_normals, pinned) : Vec3::Zero();
+    const bool flat_around = flat_normal.squaredNorm() > 0.;
     Eigen::MatrixXd second;
     // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
     const auto fill_normals_again = [&]() {
+      if(flat_around)
+      {
+        second = pinned_normals;
+        for(std::size_t i = 0; i < n; ++i)
+          if(!pinned[i])
+            second.row(Eigen::Index(i)) = flat_normal.transpose();
+        return true;
+      }
       const auto footprint = footprint_edges(m, offset, face_normals);
       const Sparse cotangent = cotangent_bilaplacian(m, pinned, [&](std::size_t f, std::size_t k) {
         const auto& tri = m.faces[f];
@@ -991,7 +1037,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
       // analyses the second fill's pattern, the uniform bilaplacian's (0.33 s
       // of the last round's 3 s at a million vertices)
       run_side_by_side(integrate_as_they_are, [&] {
-        if(second_fill && keeps_factor)
+        if(second_fill && keeps_factor && !flat_around)
         {
           analyse_pinned(region_bilaplacian(), pinned, solver);
           Sparse().swap(own);
