@@ -1185,15 +1185,15 @@ TEST(DefaultSolver, AnalysesAPatternAheadOfItsFactorization)
 #endif
 }
 
-TEST(FillBaseSurface, PositionsGivenStartTheSecondFillBesideTheFirstIntegration)
+TEST(FillBaseSurface, SecondFillFactorsItsSystemOnACurvedBaseOnly)
 {
 #if !defined(CGAL_RELIEF_USE_CHOLMOD)
   GTEST_SKIP() << "counts the factorizations of the CHOLMOD solver, which this build does not have";
 #else
-  // The last round's second fill starts over the positions of the round before,
-  // beside its first integration. It is kept where the footprint over the first
-  // integration is the same (a plane), else it runs again over that: either
-  // way the base is the one of the fill in turn.
+  // With the normals of a position round given, the last round's only normal
+  // system is its second fill's: one factorization over a curved base, none
+  // over the plane, whose background pins one normal. Either way the relief
+  // is replaced.
   namespace RI = CGAL::Relief::internal;
   using Solver = RI::Cholmod_solver;
   for(RS::Base b : {RS::Base::plane, RS::Base::sphere, RS::Base::saddle})
@@ -1206,25 +1206,15 @@ TEST(FillBaseSurface, PositionsGivenStartTheSecondFillBesideTheFirstIntegration)
     std::vector<RI::Vec3> positions = m.points;
     Solver first(0);
     ASSERT_TRUE(RI::fill_base_core(m, region, positions, first, true, nullptr, &fixed, &normals).success);
-    std::vector<RI::Vec3> in_turn = m.points, beside = m.points;
-    Eigen::MatrixXd normals_in_turn = normals, normals_beside = normals;
-    Solver after(0), started_beside(0);
-    ASSERT_TRUE(RI::fill_base_core(m, region, in_turn, after, false, nullptr, &fixed, &normals_in_turn).success);
-    ASSERT_TRUE(RI::fill_base_core(m, region, beside, started_beside, false, nullptr, &fixed, &normals_beside, 0,
-                                   &positions)
-                  .success);
-    // over the plane's flat background the second fill needs no system
-    const bool plane = b == RS::Base::plane;
-    EXPECT_EQ(after.number_of_factorizations(), plane ? 0u : 1u) << RS::name(b);
-    EXPECT_EQ(started_beside.number_of_factorizations(), plane ? 0u : 2u) << RS::name(b);
-    double apart = 0.;
-    for(std::size_t v = 0; v < in_turn.size(); ++v)
-      apart = std::max(apart, (in_turn[v] - beside[v]).norm());
-    if(plane)
-      EXPECT_LE(apart, 1e-9 * g.relief_height);
-    else
-      EXPECT_EQ(apart, 0.) << RS::name(b);
-    EXPECT_NE(in_turn, m.points) << RS::name(b);
+    EXPECT_EQ(first.number_of_factorizations(), 1u) << RS::name(b);
+    std::vector<RI::Vec3> base = m.points;
+    Solver last(0);
+    ASSERT_TRUE(RI::fill_base_core(m, region, base, last, false, nullptr, &fixed, &normals).success);
+    EXPECT_EQ(last.number_of_factorizations(), b == RS::Base::plane ? 0u : 1u) << RS::name(b);
+    double moved = 0.;
+    for(std::size_t v = 0; v < base.size(); ++v)
+      moved = std::max(moved, (base[v] - m.points[v]).norm());
+    EXPECT_GE(moved, 0.5 * g.relief_height) << RS::name(b);
   }
 #endif
 }

@@ -817,32 +817,14 @@ inline auto footprint_edges(const Mesh_arrays& m, const std::vector<Vec3>& offse
   };
 }
 
-/// Whether the footprints of the edges of `points` (see footprint_edges()) with
-/// the offsets `a` and with `b` agree to 1e-9 of each edge: below the relative
-/// error that a solve of the fills' systems carries anyway (the condition of a
-/// bilaplacian grows as the fourth power of the region's width in edges, 10^8
-/// at 100 edges, times the unit roundoff), so that a fill over either is the same.
-inline bool same_footprint(const Mesh_arrays& m, const std::vector<Vec3>& points, const std::vector<Vec3>& face_normals,
-                           const std::vector<Vec3>& a, const std::vector<Vec3>& b)
-{
-  const auto over_a = footprint_edges(m, a, face_normals), over_b = footprint_edges(m, b, face_normals);
-  for(std::size_t f = 0; f < m.faces.size(); ++f)
-    for(std::size_t k = 0; k < 3; ++k)
-    {
-      const Vec3 e = points[m.faces[f][(k + 1) % 3]] - points[m.faces[f][k]];
-      // written so that a value that is not finite differs
-      if(!((over_a(f, k, e) - over_b(f, k, e)).norm() <= 1e-9 * e.norm()))
-        return false;
-    }
-  return true;
-}
-
 /// The one vector that the rows of `normals` at the `pinned` vertices all are,
-/// to 1e-9 of its length (as in same_footprint(), below what a solve carries);
-/// zero when they differ. A fill pinned on it by an operator that vanishes on
-/// constants (as the Laplacians and bilaplacians here do) is that vector, so it
-/// needs no system: over a flat background, which height maps, CAD models and
-/// stamped plates have around their reliefs.
+/// to 1e-9 of its length, or zero when they differ. A fill pinned on it by an
+/// operator that vanishes on constants (as the Laplacians and bilaplacians here
+/// do) is that vector, so it needs no system: over the flat background that
+/// height maps, CAD models and stamped plates have around their reliefs. The
+/// tolerance is below the relative error that a solve of the fills' systems
+/// carries anyway (the condition of a bilaplacian grows as the fourth power of
+/// the region's width in edges, 10^8 at 100 edges, times the unit roundoff).
 inline Vec3 common_pinned_row(const Eigen::MatrixXd& normals, const std::vector<char>& pinned)
 {
   Vec3 common = Vec3::Zero();
@@ -890,18 +872,12 @@ inline Vec3 common_pinned_row(const Eigen::MatrixXd& normals, const std::vector<
 /// factorization, six right-hand sides) and stores them, and a normal fill of
 /// the same region and input takes them from there instead of solving again.
 /// `used_vertices`, when `m` is a Submesh around the region, is the number of
-/// used vertices of the whole mesh (0: those of `m`). `filled_positions`, given
-/// with those normals, are the positions that came with them: the second fill
-/// then starts beside the first integration, over the relief's offset above
-/// them, and is kept where the footprint comes out the same over the first
-/// integration (see same_footprint()): over a plane, since the offset enters
-/// the footprint through the normals' variation along the edges only. A curved
-/// base fills again over the integration, as without them.
+/// used vertices of the whole mesh (0: those of `m`).
 template <typename Solver>
 Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& region, std::vector<Vec3>& base,
                             Solver& solver, bool fill_positions = false, const Sparse* bilaplacian = nullptr,
                             const std::vector<char>* fixed = nullptr, Eigen::MatrixXd* filled_normals = nullptr,
-                            std::size_t used_vertices = 0, const std::vector<Vec3>* filled_positions = nullptr)
+                            std::size_t used_vertices = 0)
 {
   const std::size_t n = m.number_of_vertices();
   const std::vector<char>& never_moves = fixed != nullptr ? *fixed : m.on_border;
@@ -968,85 +944,55 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     const bool second_fill =
       10 * number_free <= 9 * (used_vertices > 0 ? used_vertices : m.number_of_used_vertices());
     const std::vector<Vec3> no_offset(n, Vec3::Zero());
-    const auto offset_over = [&](const std::vector<Vec3>& under) {
-      std::vector<Vec3> offset(n, Vec3::Zero());
-      for(std::size_t i = 0; i < n; ++i)
-        if(!pinned[i])
-        {
-          Vec3 normal = N.row(Eigen::Index(i)).transpose();
-          const double len = normal.norm();
-          if(len > 0.)
-            normal /= len;
-          offset[i] = (input[i] - under[i]).dot(normal) * normal;
-        }
-      return offset;
-    };
-    std::vector<Vec3> offset;
-    // the second fill's pinned normals: the same for a fill made again
+    // the second fill's pinned normals
     const Eigen::MatrixXd pinned_normals =
       second_fill ? to_matrix(max_weighted_vertex_normals(m, input)) : Eigen::MatrixXd();
     // Pinned on one normal, the second fill is that normal: at 60K vertices on
     // a plane, its factorization took 50 to 65 ms of the extraction's 160.
     const Vec3 flat_normal = second_fill ? common_pinned_row(pinned_normals, pinned) : Vec3::Zero();
     const bool flat_around = flat_normal.squaredNorm() > 0.;
-    Eigen::MatrixXd second;
-    // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
-    const auto fill_normals_again = [&]() {
-      if(flat_around)
+    const auto integrate_as_they_are = [&] {
+      status = integrate_edge_vectors(m, footprint_edges(m, no_offset, face_normals), pinned, base, integrator);
+    };
+    // the first fill integrates the edges as they are, while the other core
+    // analyses the second fill's pattern, the uniform bilaplacian's (0.33 s
+    // of the last round's 3 s at a million vertices)
+    run_side_by_side(integrate_as_they_are, [&] {
+      if(second_fill && keeps_factor && !flat_around)
       {
-        second = pinned_normals;
-        for(std::size_t i = 0; i < n; ++i)
-          if(!pinned[i])
-            second.row(Eigen::Index(i)) = flat_normal.transpose();
-        return true;
+        analyse_pinned(region_bilaplacian(), pinned, solver);
+        Sparse().swap(own);
       }
+    });
+    if(!status.success || !second_fill)
+      return status;
+    // the relief's offset over the first integration, along the filled normals
+    std::vector<Vec3> offset(n, Vec3::Zero());
+    for(std::size_t i = 0; i < n; ++i)
+      if(!pinned[i])
+      {
+        Vec3 normal = N.row(Eigen::Index(i)).transpose();
+        const double len = normal.norm();
+        if(len > 0.)
+          normal /= len;
+        offset[i] = (input[i] - base[i]).dot(normal) * normal;
+      }
+    Eigen::MatrixXd second = pinned_normals;
+    if(flat_around)
+    {
+      for(std::size_t i = 0; i < n; ++i)
+        if(!pinned[i])
+          second.row(Eigen::Index(i)) = flat_normal.transpose();
+    }
+    else
+    {
       const auto footprint = footprint_edges(m, offset, face_normals);
       const Sparse cotangent = cotangent_bilaplacian(m, pinned, [&](std::size_t f, std::size_t k) {
         const auto& tri = m.faces[f];
         return footprint(f, k, Vec3(input[tri[(k + 1) % 3]] - input[tri[k]]));
       });
-      second = pinned_normals;
-      return solve_pinned(cotangent, Eigen::MatrixXd(), pinned, second, solver).success;
-    };
-    bool filled_again = false;
-    const auto integrate_as_they_are = [&] {
-      status = integrate_edge_vectors(m, footprint_edges(m, no_offset, face_normals), pinned, base, integrator);
-    };
-    if(second_fill && keeps_factor && filled_positions != nullptr)
-    {
-      // The first integration (its factor kept for the second) beside the
-      // second fill over the positions given. Where the footprint over the
-      // first integration differs, the second fill runs again over it (its
-      // pattern analysed by then): what differs then is one fill on the other core.
-      offset = offset_over(*filled_positions);
-      run_side_by_side(integrate_as_they_are, [&] { filled_again = fill_normals_again(); });
-      if(!status.success)
-        return status;
-      std::vector<Vec3> measured = offset_over(base);
-      if(!same_footprint(m, input, face_normals, offset, measured))
-      {
-        offset.swap(measured);
-        filled_again = fill_normals_again();
-      }
-      if(!filled_again)
-        return status;
-    }
-    else
-    {
-      // the first fill integrates the edges as they are, while the other core
-      // analyses the second fill's pattern, the uniform bilaplacian's (0.33 s
-      // of the last round's 3 s at a million vertices)
-      run_side_by_side(integrate_as_they_are, [&] {
-        if(second_fill && keeps_factor && !flat_around)
-        {
-          analyse_pinned(region_bilaplacian(), pinned, solver);
-          Sparse().swap(own);
-        }
-      });
-      if(!status.success || !second_fill)
-        return status;
-      offset = offset_over(base);
-      if(!fill_normals_again())
+      // a fill the cotangent system cannot give (a degenerate footprint) leaves the first one
+      if(!solve_pinned(cotangent, Eigen::MatrixXd(), pinned, second, solver).success)
         return status;
     }
     face_normals = mean_face_normals(m, second);

@@ -727,11 +727,8 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
         filled_normals = to_matrix(part->gather(coarse_filled_normals));
       const std::vector<char> part_region = part->gather(region), part_fixed = part->gather(fixed);
       std::vector<Vec3> part_base = part->arrays.points;
-      // the normals of the round before come with its base (the same region)
-      const std::vector<Vec3> filled_positions =
-        final_round && filled_normals.size() > 0 ? part->gather(out.base) : std::vector<Vec3>();
       s = fill_base_core(part->arrays, part_region, part_base, solver, !final_round, nullptr, &part_fixed,
-                         &filled_normals, used_vertices, filled_positions.empty() ? nullptr : &filled_positions);
+                         &filled_normals, used_vertices);
       if(s.success)
       {
         part->scatter(part_base, base);
@@ -799,15 +796,25 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
           break;
         }
     }
-    std::vector<char> grown = dilate(m, seg.relief, rings);
-    std::vector<char> grown_rim = dilate(m, rim_seeds, 2 * rings);
+    // A growth that only relief within that level asks for is the last: there
+    // the base is as accurate as asked, and on a clean curved base the position
+    // fill's own sag lifts the band's heights over a threshold drawn at the
+    // clean background's spread, round after round (a disc on a sphere at 60K
+    // vertices: 12 rounds, each growing the region by 0.03 to 1.2%).
+    std::vector<char> standing = seg.relief;
+    for(std::size_t i = 0; i < n; ++i)
+      if(standing[i] && std::abs(orientation * out.heights[i] - f.mean[0]) <= rim_level)
+        standing[i] = 0;
+    const std::vector<char> grown = dilate(m, seg.relief, rings), grown_standing = dilate(m, standing, rings);
+    const std::vector<char> grown_rim = dilate(m, rim_seeds, 2 * rings);
     std::vector<char> next_region = region;
-    bool changed = false;
+    bool changed = false, asked_above_level = false;
     for(std::size_t i = 0; i < n; ++i)
       if(!region[i] && !fixed[i] && (grown[i] || grown_rim[i]))
       {
         next_region[i] = 1;
         changed = true;
+        asked_above_level = asked_above_level || grown_standing[i] || grown_rim[i];
       }
     // A region that would cover a whole closed part leaves nothing to anchor
     // its fill: the growth chases the fill's own error or the noise, not a
@@ -823,7 +830,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     }
     if(final_round)
       break;
-    if(!changed)
+    if(!changed || !asked_above_level)
       final_round = true;
   }
   if(out.status.success)
