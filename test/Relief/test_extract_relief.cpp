@@ -177,6 +177,20 @@ TEST(ExtractRelief, FinerThanTheSuitesOnTheCoarseSampling)
   EXPECT_EQ(returned_off, 0.);
 }
 
+// A clean curved base: the growing rounds' position fill sags a little under
+// the sphere, and the band's heights pass the clean background's low threshold
+// round after round. Growth asked for only by such heights is the last (this
+// disc took all 12 rounds before, each growing the region by 0.03 to 1.2%).
+TEST(ExtractRelief, CleanCurvedBaseStopsGrowingWithinTheAskedAccuracy)
+{
+  const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::sphere, RS::Shape::disc, false, 245));
+  const auto r = CGAL::Relief::extract_relief(g.mesh);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_LE(r.refinement_rounds, 4);
+  EXPECT_GE(RS::label_iou(r.is_relief, g.label), 0.99);
+  EXPECT_LE(RS::base_rms_error(g.base, r.base_points, g.label), 0.005 * g.relief_height);
+}
+
 TEST(ExtractRelief, PaperChainAloneIsWorseThanTheRefinedOne)
 {
   // refinement_iterations(0) is the method of the paper alone; on a dome

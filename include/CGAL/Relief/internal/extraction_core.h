@@ -912,6 +912,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
   if(!given_normals)
   {
     solved_normals = to_matrix(vertex_normals(m, base));
+    // over a flat background the fill is the background's normal
     const Vec3 flat_normal = common_pinned_row(solved_normals, pinned);
     if(flat_normal.squaredNorm() > 0.)
     {

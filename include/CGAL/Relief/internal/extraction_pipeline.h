@@ -796,11 +796,12 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
           break;
         }
     }
-    // A growth that only relief within that level asks for is the last: there
-    // the base is as accurate as asked, and on a clean curved base the position
-    // fill's own sag lifts the band's heights over a threshold drawn at the
-    // clean background's spread, round after round (a disc on a sphere at 60K
-    // vertices: 12 rounds, each growing the region by 0.03 to 1.2%).
+    // A growth asked for only by relief whose heights lie within that level is
+    // the last one: there the base is as accurate as asked, and on a clean
+    // curved base the position fill's own sag lifts the band's heights over a
+    // threshold drawn at the clean background's spread, round after round (a
+    // disc on a sphere at 60K vertices: 12 rounds, each growing the region by
+    // 0.03 to 1.2%, where it now takes 3).
     std::vector<char> standing = seg.relief;
     for(std::size_t i = 0; i < n; ++i)
       if(standing[i] && std::abs(orientation * out.heights[i] - f.mean[0]) <= rim_level)
