@@ -907,6 +907,12 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
       base = to_points(X);
     return status;
   }
+  // a fill pinned on one normal (see common_pinned_row()) is that normal
+  const auto fill_free_rows = [&](Eigen::MatrixXd& normals, const Vec3& normal) {
+    for(std::size_t i = 0; i < n; ++i)
+      if(!pinned[i])
+        normals.row(Eigen::Index(i)) = normal.transpose();
+  };
   Eigen::MatrixXd solved_normals;
   const bool given_normals = filled_normals != nullptr && filled_normals->rows() == Eigen::Index(n);
   if(!given_normals)
@@ -915,11 +921,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     // over a flat background the fill is the background's normal
     const Vec3 flat_normal = common_pinned_row(solved_normals, pinned);
     if(flat_normal.squaredNorm() > 0.)
-    {
-      for(std::size_t i = 0; i < n; ++i)
-        if(!pinned[i])
-          solved_normals.row(Eigen::Index(i)) = flat_normal.transpose();
-    }
+      fill_free_rows(solved_normals, flat_normal);
     else
       status = solve_pinned(region_bilaplacian(), Eigen::MatrixXd(), pinned, solved_normals, solver);
     if(!status.success)
@@ -980,11 +982,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
       }
     Eigen::MatrixXd second = pinned_normals;
     if(flat_around)
-    {
-      for(std::size_t i = 0; i < n; ++i)
-        if(!pinned[i])
-          second.row(Eigen::Index(i)) = flat_normal.transpose();
-    }
+      fill_free_rows(second, flat_normal);
     else
     {
       const auto footprint = footprint_edges(m, offset, face_normals);

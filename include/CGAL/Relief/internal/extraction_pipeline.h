@@ -784,10 +784,14 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
         relief_heights.push_back(orientation * out.heights[i]);
     const double relief_top = quantile(relief_heights, 0.99);
     const double rim_level = std::max(2. * f.sigma[0], 0.01 * relief_top);
+    // written so that a height that is not finite is off the background
+    const auto off_background = [&](std::size_t i) {
+      return !(std::abs(orientation * out.heights[i] - f.mean[0]) <= rim_level);
+    };
     std::vector<char> rim_seeds(n, 0);
     for(std::size_t i = 0; i < n; ++i)
     {
-      if(!region[i] || std::abs(orientation * out.heights[i] - f.mean[0]) <= rim_level)
+      if(!region[i] || !off_background(i))
         continue;
       for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
         if(!region[m.ring[k]] && !fixed[m.ring[k]])
@@ -804,7 +808,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     // 0.03 to 1.2%, where it now takes 3).
     std::vector<char> standing = seg.relief;
     for(std::size_t i = 0; i < n; ++i)
-      if(standing[i] && std::abs(orientation * out.heights[i] - f.mean[0]) <= rim_level)
+      if(standing[i] && !off_background(i))
         standing[i] = 0;
     const std::vector<char> grown = dilate(m, seg.relief, rings), grown_standing = dilate(m, standing, rings);
     const std::vector<char> grown_rim = dilate(m, rim_seeds, 2 * rings);
