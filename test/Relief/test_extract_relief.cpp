@@ -184,7 +184,17 @@ TEST(ExtractRelief, FinerThanTheSuitesOnTheCoarseSampling)
 TEST(ExtractRelief, CleanCurvedBaseStopsGrowingWithinTheAskedAccuracy)
 {
   const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::sphere, RS::Shape::disc, false, 245));
+#if defined(CGAL_RELIEF_USE_CHOLMOD)
+  // The stages solve on the coarse sampling with solvers of their own; the one
+  // given solves on the mesh itself. After the last growth the last round takes
+  // its first normals from the coarse sampling too, so the mesh's only system
+  // is the second normal fill's (it was two, the first fill's bilaplacian too).
+  CGAL::Relief::internal::Cholmod_solver solver;
+  const auto r = CGAL::Relief::extract_relief(g.mesh, CGAL::parameters::sparse_linear_solver(solver));
+  EXPECT_EQ(solver.number_of_factorizations(), 1u);
+#else
   const auto r = CGAL::Relief::extract_relief(g.mesh);
+#endif
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_LE(r.refinement_rounds, 4);
   EXPECT_GE(RS::label_iou(r.is_relief, g.label), 0.99);

@@ -845,6 +845,27 @@ inline Vec3 common_pinned_row(const Eigen::MatrixXd& normals, const std::vector<
   return common;
 }
 
+/// Whether a normal fill pinned on `pinned` fills its normals a second time
+/// (see fill_base_core()): when it is pinned on a tenth of the surface or more.
+/// `used_vertices` as in fill_base_core().
+inline bool fills_normals_twice(const Mesh_arrays& m, const std::vector<char>& pinned, std::size_t used_vertices)
+{
+  const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
+  return 10 * number_free <= 9 * (used_vertices > 0 ? used_vertices : m.number_of_used_vertices());
+}
+
+/// Whether the normal fill of `region` over the input positions of `m` (see
+/// fill_base_core(), `fixed` and `used_vertices` as there) solves a system for
+/// its first normals and fills them again after: then the first normals only
+/// set the second fill's offsets, and a coarser fill of them serves.
+inline bool first_fill_solves_before_a_second(const Mesh_arrays& m, const std::vector<char>& region,
+                                              const std::vector<char>& fixed, std::size_t used_vertices)
+{
+  const std::vector<char> pinned = pinned_outside(m, region, fixed);
+  return fills_normals_twice(m, pinned, used_vertices) &&
+         common_pinned_row(to_matrix(vertex_normals(m, m.points)), pinned).squaredNorm() == 0.;
+}
+
 /// Replaces the base inside `region` by a surface that continues the base
 /// around it. The normals are filled first: inside the region they minimise
 /// ||L N||^2 with the normals around it fixed (eq. (3) with the region as the
@@ -943,9 +964,7 @@ Solve_status fill_base_core(const Mesh_arrays& m, const std::vector<char>& regio
     // operator keeps smoother (the second inflated such a sphere by 0.06 where
     // the first found nothing; the clean closed spheres of the evaluation are
     // pinned on 25% and more).
-    const std::size_t number_free = std::size_t(std::count(pinned.begin(), pinned.end(), char(0)));
-    const bool second_fill =
-      10 * number_free <= 9 * (used_vertices > 0 ? used_vertices : m.number_of_used_vertices());
+    const bool second_fill = fills_normals_twice(m, pinned, used_vertices);
     const std::vector<Vec3> no_offset(n, Vec3::Zero());
     // the second fill's pinned normals
     const Eigen::MatrixXd pinned_normals =

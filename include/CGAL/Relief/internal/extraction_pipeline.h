@@ -723,9 +723,24 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     {
       if(!part)
         part = std::make_unique<Submesh>(input, region, 4);
+      const std::vector<char> part_region = part->gather(region), part_fixed = part->gather(fixed);
+      // After a last growth, the last round's first normal fill comes from the
+      // coarse sampling too, as it does when the region stands: it only sets
+      // the offsets of the second fill, which makes the base. Over a curved
+      // base that fill is the mesh's bilaplacian otherwise (the disc on a
+      // sphere at 60K vertices: 11,129 unknowns, 70 ms); over a flat one it
+      // needs no system (see common_pinned_row()), and none is made here.
+      if(final_round && coarse_rounds && coarse_filled_normals.empty() && filled_normals.size() == 0 &&
+         first_fill_solves_before_a_second(part->arrays, part_region, part_fixed, used_vertices))
+      {
+        std::vector<Vec3> coarse_base;
+        if(!coarse_filled_base(input, *sampling, region, fixed, out.normals, input_normals(), coarse_base,
+                               coarse_filled_normals, solver)
+              .success)
+          coarse_filled_normals.clear();
+      }
       if(!coarse_filled_normals.empty() && filled_normals.size() == 0)
         filled_normals = to_matrix(part->gather(coarse_filled_normals));
-      const std::vector<char> part_region = part->gather(region), part_fixed = part->gather(fixed);
       std::vector<Vec3> part_base = part->arrays.points;
       s = fill_base_core(part->arrays, part_region, part_base, solver, !final_round, nullptr, &part_fixed,
                          &filled_normals, used_vertices);
