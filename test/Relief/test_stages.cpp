@@ -1219,6 +1219,25 @@ TEST(FillBaseSurface, SecondFillFactorsItsSystemOnACurvedBaseOnly)
 #endif
 }
 
+TEST(FillBaseSurface, FirstFillSolvesBeforeASecondOnACurvedBaseAroundAPartOnly)
+{
+  // The pipeline takes the last round's first normals from the coarse sampling
+  // only where that fill would solve a system and a second fill follows it.
+  namespace RI = CGAL::Relief::internal;
+  for(RS::Base b : {RS::Base::plane, RS::Base::sphere, RS::Base::saddle})
+  {
+    const RS::Ground_truth g = make_case(b, RS::Shape::domes, false, true, 60);
+    const RI::Mesh_context<RS::Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+    const RI::Mesh_arrays& m = c.arrays;
+    const std::vector<char> region = refill_region(g, c);
+    EXPECT_EQ(RI::first_fill_solves_before_a_second(m, region, m.on_border, 0), b != RS::Base::plane)
+      << RS::name(b);
+    // a region over nearly the whole surface fills its normals once
+    std::vector<char> nearly_all(m.number_of_vertices(), 1);
+    EXPECT_FALSE(RI::first_fill_solves_before_a_second(m, nearly_all, m.on_border, 0)) << RS::name(b);
+  }
+}
+
 TEST(FillBaseSurface, CommonPinnedRowIsTheOneVectorOfThePinnedRowsOrZero)
 {
   namespace RI = CGAL::Relief::internal;
