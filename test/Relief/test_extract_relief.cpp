@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <set>
 
 namespace RS = Relief_synthetic;
@@ -429,6 +430,46 @@ TEST(ScanInput, NoisyPositions)
     EXPECT_LE(q.base_error, 0.05) << c.label();
     EXPECT_EQ(q.components.spurious, 0) << c.label();
   }
+}
+
+TEST(ScanInput, WhiteNoiseOnTheRimDoesNotGrowTheRegionRoundAfterRound)
+{
+  // White noise puts about 5% of a rim beyond two deviations in every round;
+  // its rim vertices are off the background only when their 1-ring's mean is.
+  // Both cases took all 12 rounds before.
+  for(const RS::Case& c : {scan_case(RS::Base::plane, RS::Shape::disc, 0., false, 0.03),
+                           scan_case(RS::Base::cylinder, RS::Shape::disc, 0., false, 0.03)})
+  {
+    const Scan_quality q = run_scan_case(c);
+    EXPECT_LE(q.result.refinement_rounds, 4) << c.label();
+    EXPECT_GE(q.iou, 0.95) << c.label();
+    EXPECT_LE(q.base_error, 0.05) << c.label();
+  }
+}
+
+TEST(ScanInput, WhiteHeightsAreTheUncorrelatedOnesBelowTheBase)
+{
+  namespace RI = CGAL::Relief::internal;
+  const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::plane, RS::Shape::none, false, 60));
+  const RI::Mesh_context<Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+  const RI::Mesh_arrays& m = c.arrays;
+  const std::size_t n = m.number_of_vertices();
+  const std::vector<char> band(n, 1);
+  std::mt19937 random(7);
+  std::normal_distribution<double> gaussian(0., 1.);
+  std::vector<double> noise(n), texture(n), foot(n);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    noise[i] = gaussian(random);
+    // six edge lengths long, as the scan suite's texture
+    texture[i] = std::sin(2. * CGAL_PI * m.points[i].x() / (6. * m.mean_edge_length));
+    foot[i] = 1. + std::abs(m.points[i].x());
+  }
+  EXPECT_TRUE(RI::white_heights(m, noise, band, 1));
+  EXPECT_FALSE(RI::white_heights(m, texture, band, 1));
+  // a foot only rises: nothing below the base, nothing to call white
+  EXPECT_FALSE(RI::white_heights(m, foot, band, 1));
+  EXPECT_FALSE(RI::white_heights(m, std::vector<double>(n, 0.), band, 1));
 }
 
 TEST(ScanInput, GivenDetailScaleIsKept)

@@ -456,6 +456,37 @@ inline void add_warnings(const Mesh_arrays& m, Extraction_output& out)
                            "% of the surface: there is no clear base, the background may be relief too");
 }
 
+/// Whether the heights `h` over `band` vary from vertex to vertex independently
+/// (white scan noise) rather than together (a texture, a fill's error): the
+/// correlation of the heights at the two ends of the band's edges is under a
+/// quarter (independent heights give about 0, a texture of 6 spacings about a
+/// half, a smooth error nearly 1). Only the heights below the base enter, as for
+/// the band's spread: a relief's foot only rises.
+inline bool white_heights(const Mesh_arrays& m, const std::vector<double>& h, const std::vector<char>& band,
+                          int orientation)
+{
+  const auto below = [&](std::size_t i) { return std::min(orientation * h[i], 0.); };
+  double sum = 0., count = 0.;
+  for(std::size_t i = 0; i < band.size(); ++i)
+    if(band[i])
+    {
+      sum += below(i);
+      count += 1.;
+    }
+  const double mean = count > 0. ? sum / count : 0.;
+  double product = 0., square = 0.;
+  for(std::size_t i = 0; i < band.size(); ++i)
+    if(band[i])
+      for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+        if(band[m.ring[k]])
+        {
+          const double a = below(i) - mean, b = below(m.ring[k]) - mean;
+          product += a * b;
+          square += 0.5 * (a * a + b * b);
+        }
+  return square > 0. && product < 0.25 * square;
+}
+
 template <typename Solver>
 Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_options& opt, double smoothing_scale,
                                    const Bilaplacian_on_demand& bilaplacian, Solver& solver, const Progress& progress,
@@ -782,6 +813,12 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
       }
     // the other half of the band is symmetric noise, hence the factor 2
     const double band_sigma = band_count > 0 ? std::sqrt(2. * below_sum / double(band_count)) : 0.;
+    // A clean surface (no detail scale) has no scan noise: the few heights of
+    // its fill's error below the base would pass for white on a small band.
+    std::vector<char> band(n, 0);
+    for(std::size_t i = 0; i < n; ++i)
+      band[i] = region[i] && !core[i];
+    const bool white_band = smooth_fill && white_heights(m, h, band, orientation);
     Segmentation_output seg = segment_core(h, active, orientation, opt.height_threshold, band_sigma);
     out.base.swap(base);
     out.heights.swap(h);
@@ -803,10 +840,26 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     const auto off_background = [&](std::size_t i) {
       return !(std::abs(orientation * out.heights[i] - f.mean[0]) <= rim_level);
     };
+    // Over white noise a rim vertex is off the background when the mean height
+    // of its 1-ring in the region is: a foot keeps its height over a ring, the
+    // noise drops by the square root of the ring's size, where it would put
+    // about 5% of the rim beyond two deviations in every round.
+    const auto rim_off_background = [&](std::size_t i) {
+      if(!white_band)
+        return off_background(i);
+      double sum = orientation * out.heights[i], count = 1.;
+      for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+        if(region[m.ring[k]])
+        {
+          sum += orientation * out.heights[m.ring[k]];
+          count += 1.;
+        }
+      return !(std::abs(sum / count - f.mean[0]) <= rim_level);
+    };
     std::vector<char> rim_seeds(n, 0);
     for(std::size_t i = 0; i < n; ++i)
     {
-      if(!region[i] || !off_background(i))
+      if(!region[i] || !rim_off_background(i))
         continue;
       for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
         if(!region[m.ring[k]] && !fixed[m.ring[k]])
