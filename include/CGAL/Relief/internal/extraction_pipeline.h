@@ -802,11 +802,13 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     // The side is the one the relief was found on: the refill refines it.
     const int orientation = out.segmentation.orientation;
     const std::vector<char> core = dilate(m, region, rings, false);
+    std::vector<char> band(n, 0);
     double below_sum = 0.;
     std::size_t band_count = 0;
     for(std::size_t i = 0; i < n; ++i)
       if(region[i] && !core[i])
       {
+        band[i] = 1;
         const double g = orientation * h[i];
         below_sum += g < 0. ? g * g : 0.;
         ++band_count;
@@ -815,9 +817,6 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     const double band_sigma = band_count > 0 ? std::sqrt(2. * below_sum / double(band_count)) : 0.;
     // A clean surface (no detail scale) has no scan noise: the few heights of
     // its fill's error below the base would pass for white on a small band.
-    std::vector<char> band(n, 0);
-    for(std::size_t i = 0; i < n; ++i)
-      band[i] = region[i] && !core[i];
     const bool white_band = smooth_fill && white_heights(m, h, band, orientation);
     Segmentation_output seg = segment_core(h, active, orientation, opt.height_threshold, band_sigma);
     out.base.swap(base);
