@@ -113,15 +113,17 @@ inline const Sparse& given_or_built_bilaplacian(const Mesh_arrays& m, const Spar
 {
   if(given != nullptr)
     return *given;
+  // swapped in: Eigen 3.4's SparseMatrix has no move assignment, and assigning
+  // the returned matrix copied it (a quarter of the time spent building it)
   if(pinned == nullptr)
-    own = bilaplacian(m);
+    bilaplacian(m).swap(own);
   else
   {
     std::vector<char> columns(m.number_of_vertices());
     for(std::size_t i = 0; i < columns.size(); ++i)
       columns[i] = !(*pinned)[i];
     columns = dilate(m, columns, 2);
-    own = bilaplacian(m, &columns);
+    bilaplacian(m, &columns).swap(own);
   }
   return own;
 }
@@ -143,7 +145,7 @@ public:
   {
     if(!m_built)
     {
-      m_matrix = bilaplacian(*m_mesh);
+      bilaplacian(*m_mesh).swap(m_matrix); // see given_or_built_bilaplacian()
       m_built = true;
     }
     return m_matrix;
