@@ -836,9 +836,10 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     const double relief_top = quantile(relief_heights, 0.99);
     const double rim_level = std::max(2. * f.sigma[0], 0.01 * relief_top);
     // written so that a height that is not finite is off the background
-    const auto off_background = [&](std::size_t i) {
-      return !(std::abs(orientation * out.heights[i] - f.mean[0]) <= rim_level);
+    const auto off_level = [&](double oriented_height) {
+      return !(std::abs(oriented_height - f.mean[0]) <= rim_level);
     };
+    const auto off_background = [&](std::size_t i) { return off_level(orientation * out.heights[i]); };
     // Over white noise a rim vertex is off the background when the mean height
     // of its 1-ring in the region is: a foot keeps its height over a ring, the
     // noise drops by the square root of the ring's size, where it would put
@@ -853,7 +854,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
           sum += orientation * out.heights[m.ring[k]];
           count += 1.;
         }
-      return !(std::abs(sum / count - f.mean[0]) <= rim_level);
+      return off_level(sum / count);
     };
     std::vector<char> rim_seeds(n, 0);
     for(std::size_t i = 0; i < n; ++i)
