@@ -472,6 +472,52 @@ TEST(ScanInput, WhiteHeightsAreTheUncorrelatedOnesBelowTheBase)
   EXPECT_FALSE(RI::white_heights(m, std::vector<double>(n, 0.), band, 1));
 }
 
+TEST(ScanInput, HiddenFootJoinsTheReliefAndAnOffsetHoleDoesNot)
+{
+  namespace RI = CGAL::Relief::internal;
+  const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::plane, RS::Shape::none, false, 100));
+  const RI::Mesh_context<Mesh> c(g.mesh, get(CGAL::vertex_point, g.mesh));
+  const RI::Mesh_arrays& m = c.arrays;
+  const std::size_t n = m.number_of_vertices();
+  // The scan suite's proportions: a ring of relief height 1 under a texture of
+  // 0.15, six edges long; the ring's foot, outside it, rises by 0.2 over four
+  // edges, and in its hole the base is off by 0.07 (as the refill left it in
+  // a lowered ring on a cylinder). The foot is relief, the hole is not.
+  const double edge = m.mean_edge_length;
+  const auto texture = [&](std::size_t i) {
+    return 0.15 * std::sin(2. * CGAL_PI * m.points[i].x() / (6. * edge)) *
+           std::cos(2. * CGAL_PI * m.points[i].y() / (6. * edge));
+  };
+  enum Part { hole, ring, foot, outside };
+  std::vector<Part> part(n);
+  std::vector<double> heights(n), texture_only(n);
+  std::vector<char> relief(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double r = std::hypot(m.points[i].x(), m.points[i].y());
+    part[i] = r < 0.25 ? hole : r < 0.5 ? ring : r < 0.5 + 4. * edge ? foot : outside;
+    heights[i] = texture(i) + (part[i] == ring ? 1. : part[i] == foot ? 0.2 : part[i] == hole ? 0.07 : 0.);
+    texture_only[i] = part[i] == ring ? 1. : texture(i);
+    relief[i] = part[i] == ring;
+  }
+  const int mean_rings = 4, reference_rings = 16; // half and twice a detail scale of 8 edges
+  std::vector<char> grown = relief;
+  const std::size_t added = RI::grow_into_hidden_foot(m, heights, 1, mean_rings, reference_rings, grown);
+  std::size_t count[4] = {0, 0, 0, 0}, joined[4] = {0, 0, 0, 0};
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    ++count[part[i]];
+    joined[part[i]] += grown[i] && !relief[i];
+  }
+  EXPECT_EQ(added, joined[hole] + joined[foot] + joined[outside]);
+  EXPECT_GE(joined[foot], count[foot] * 7 / 10) << joined[foot] << " of " << count[foot];
+  EXPECT_LE(joined[hole], count[hole] / 10) << joined[hole] << " of " << count[hole];
+  EXPECT_LE(joined[outside], count[foot] / 10) << joined[outside] << " beyond the foot";
+  // a texture alone has no foot to grow into
+  std::vector<char> kept = relief;
+  EXPECT_LE(RI::grow_into_hidden_foot(m, texture_only, 1, mean_rings, reference_rings, kept), count[foot] / 20);
+}
+
 TEST(ScanInput, GivenDetailScaleIsKept)
 {
   // the automatic choice may move to a finer scale after the fact; a given one never moves

@@ -487,6 +487,140 @@ inline bool white_heights(const Mesh_arrays& m, const std::vector<double>& h, co
   return square > 0. && product < 0.25 * square;
 }
 
+/// The vertices within a number of rings of a vertex that lie outside a set,
+/// visited breadth first; the scratch is kept from call to call.
+class Rings_outside
+{
+public:
+  Rings_outside(const Mesh_arrays& m, const std::vector<char>& set) : m_mesh(m), m_set(set), m_stamp(m.number_of_vertices(), 0) {}
+
+  template <typename F>
+  void visit(std::size_t v, int rings, const F& f)
+  {
+    if(++m_visit == 0) // the stamps wrapped: start them again
+    {
+      std::fill(m_stamp.begin(), m_stamp.end(), 0u);
+      m_visit = 1;
+    }
+    m_queue.assign(1, v);
+    m_stamp[v] = m_visit;
+    std::size_t begin = 0;
+    for(int r = 0; r <= rings; ++r)
+    {
+      const std::size_t end = m_queue.size();
+      for(std::size_t q = begin; q < end; ++q)
+      {
+        const std::size_t u = m_queue[q];
+        if(!m_set[u])
+          f(u);
+        if(r < rings)
+          for(std::size_t k = m_mesh.ring_begin[u]; k < m_mesh.ring_begin[u + 1]; ++k)
+            if(m_stamp[m_mesh.ring[k]] != m_visit)
+            {
+              m_stamp[m_mesh.ring[k]] = m_visit;
+              m_queue.push_back(m_mesh.ring[k]);
+            }
+      }
+      begin = end;
+    }
+  }
+
+private:
+  const Mesh_arrays& m_mesh;
+  const std::vector<char>& m_set;
+  std::vector<unsigned> m_stamp;
+  unsigned m_visit = 0;
+  std::vector<std::size_t> m_queue;
+};
+
+/// Grows `relief` into the foot of its regions where a texture or noise hides
+/// it: a relief's foot rises from its background by less than the texture's
+/// amplitude, so its vertices fall below a threshold drawn on single heights,
+/// but the mean height over a texture's wavelength drops the texture and keeps
+/// the foot. A vertex next to the relief joins it when the mean of the heights
+/// outside the relief within `mean_rings` of it stands 4 deviations of such
+/// means (those of the background, scaled by the number of heights averaged)
+/// above the median height outside the relief within `reference_rings`: a base
+/// that the refill leaves off the background (inside a ring: 7% of the relief's
+/// height) shifts that median as well, and is not taken for a foot. Returns the
+/// number of vertices added.
+inline std::size_t grow_into_hidden_foot(const Mesh_arrays& m, const std::vector<double>& heights, int orientation,
+                                         int mean_rings, int reference_rings, std::vector<char>& relief)
+{
+  const std::size_t n = heights.size();
+  Rings_outside around(m, relief);
+  const auto outside_mean = [&](std::size_t v, std::size_t& count) {
+    double sum = 0.;
+    count = 0;
+    around.visit(v, mean_rings, [&](std::size_t u) {
+      sum += orientation * heights[u];
+      ++count;
+    });
+    return count > 0 ? sum / double(count) : 0.;
+  };
+  // The deviation of the means over the background, from a sample of its
+  // vertices (4,000 give it within about 2%).
+  std::vector<std::size_t> background;
+  for(std::size_t i = 0; i < n; ++i)
+    if(m.valence(i) > 0 && !relief[i])
+      background.push_back(i);
+  if(background.empty() || background.size() == m.number_of_used_vertices())
+    return 0;
+  const std::size_t stride = std::max<std::size_t>(1, background.size() / 4000);
+  std::vector<double> means, counts;
+  for(std::size_t j = 0; j < background.size(); j += stride)
+  {
+    std::size_t count = 0;
+    means.push_back(outside_mean(background[j], count));
+    counts.push_back(double(count));
+  }
+  const double median_mean = quantile(means, 0.5);
+  for(double& x : means)
+    x = std::abs(x - median_mean);
+  // 1.4826 median absolute deviations: one deviation of a Gaussian
+  const double mean_sigma = 1.4826 * quantile(means, 0.5);
+  const double typical_count = quantile(counts, 0.5);
+
+  std::vector<char> frontier(n, 0);
+  const auto mark_neighbours = [&](std::size_t v) {
+    for(std::size_t k = m.ring_begin[v]; k < m.ring_begin[v + 1]; ++k)
+      if(!relief[m.ring[k]])
+        frontier[m.ring[k]] = 1;
+  };
+  for(std::size_t i = 0; i < n; ++i)
+    if(relief[i])
+      mark_neighbours(i);
+  std::vector<double> local;
+  std::size_t added = 0;
+  for(;;)
+  {
+    std::vector<std::size_t> joining;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(!frontier[i])
+        continue;
+      frontier[i] = 0;
+      std::size_t count = 0;
+      const double mean = outside_mean(i, count);
+      local.clear();
+      around.visit(i, reference_rings, [&](std::size_t u) { local.push_back(orientation * heights[u]); });
+      const double reference = quantile(local, 0.5);
+      // written so that a height that is not finite stays out
+      if(count > 0 && orientation * heights[i] > reference &&
+         mean > reference + 4. * mean_sigma * std::sqrt(typical_count / double(count)))
+        joining.push_back(i);
+    }
+    if(joining.empty())
+      return added;
+    // the frontier's vertices join together, as they were tested
+    for(std::size_t i : joining)
+      relief[i] = 1;
+    added += joining.size();
+    for(std::size_t i : joining)
+      mark_neighbours(i);
+  }
+}
+
 template <typename Solver>
 Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_options& opt, double smoothing_scale,
                                    const Bilaplacian_on_demand& bilaplacian, Solver& solver, const Progress& progress,
@@ -905,6 +1039,18 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
       break;
     if(!changed || !asked_above_level)
       final_round = true;
+  }
+  // Over a textured or noisy background the threshold on single heights leaves
+  // out the part of a relief's foot that the texture hides. The means are taken
+  // over a texture's wavelength (at most the detail scale) and their reference
+  // within the fill's cut-off (twice the detail scale), the distance at which
+  // the background's own shape was fitted.
+  if(out.status.success && smooth_fill && out.refinement_rounds > 0 && !out.segmentation.user_threshold &&
+     out.segmentation.number_of_relief > 0)
+  {
+    const int mean_rings = std::max(1, int(std::ceil(0.5 * out.detail_scale / input.mean_edge_length)));
+    out.segmentation.number_of_relief += grow_into_hidden_foot(input, out.heights, out.segmentation.orientation,
+                                                               mean_rings, band_rings, out.segmentation.relief);
   }
   if(out.status.success)
   {
