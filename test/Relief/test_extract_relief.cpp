@@ -576,6 +576,19 @@ TEST(ScanInput, ScalesTheMeshCannotCarryAreRefused)
   EXPECT_TRUE(CGAL::Relief::extract_relief(g.mesh, RP::detail_scale(0.)).success);
 }
 
+TEST(ScanInput, FinerRunThatLosesAReliefIsNotKept)
+{
+  // At 22,500 vertices under random texture the next finer detail scale's run
+  // stands out more clearly for having lost a relief (IoU 0.76, 3 of 4 found,
+  // base error 19% when it was kept)
+  const RS::Case c = RS::labelled_case(RS::Base::plane, RS::Shape::several, true, 150, 0.15, true, 0.);
+  const Scan_quality q = run_scan_case(c);
+  EXPECT_EQ(q.components.found, 4);
+  EXPECT_EQ(q.components.spurious, 0);
+  EXPECT_GE(q.iou, 0.95);
+  EXPECT_LE(q.base_error, 0.05);
+}
+
 TEST(ScanInput, SeveralReliefsGetOneComponentEach)
 {
   const Scan_quality q = run_scan_case(scan_case(RS::Base::cylinder, RS::Shape::several, 0., false, 0.));

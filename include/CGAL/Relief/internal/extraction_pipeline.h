@@ -334,8 +334,15 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
 /// background heights (from their median absolute deviation): a smooth bump
 /// that the first base leaves in the background (inside a ring) widens the
 /// mixture's background component, not the median.
-/// Insignificant regions go back to the background.
-inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<double>& heights, Segmentation_output& seg)
+struct Significance
+{
+  bool separated = false; // the mixture's relief mean 4 background deviations above its background's
+  double top_level = 0.;  // the height a relief region's top must reach, along the relief's direction
+};
+
+/// The two tests above for the labels of `seg`.
+inline Significance significance(const Mesh_arrays& m, const std::vector<double>& heights,
+                                 const Segmentation_output& seg)
 {
   const Mixture_fit& f = seg.mixture;
   // below sqrt(machine epsilon) of the size, heights are the solvers' rounding
@@ -343,7 +350,8 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
   const double sigma = std::max(f.sigma[0], rounding);
   const std::size_t n = heights.size();
   const std::size_t active = m.number_of_used_vertices();
-  const bool separated = f.has_relief_component && f.mean[1] >= f.mean[0] + 4. * sigma;
+  Significance out;
+  out.separated = f.has_relief_component && f.mean[1] >= f.mean[0] + 4. * sigma;
   std::vector<double> background;
   for(std::size_t i = 0; i < n; ++i)
     if(m.valence(i) > 0 && !seg.relief[i])
@@ -354,7 +362,17 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
   // 1.4826 median absolute deviations: one deviation of a Gaussian
   const double robust_sigma = 1.4826 * quantile(background, 0.5);
   const double top_sigma = std::max(std::min(sigma, robust_sigma), rounding);
-  const double top_level = f.mean[0] + (std::sqrt(2. * std::log(double(std::max<std::size_t>(active, 2)))) + 2.) * top_sigma;
+  out.top_level = f.mean[0] + (std::sqrt(2. * std::log(double(std::max<std::size_t>(active, 2)))) + 2.) * top_sigma;
+  return out;
+}
+
+/// Insignificant relief regions (see Significance) go back to the background.
+inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<double>& heights, Segmentation_output& seg)
+{
+  const Significance level = significance(m, heights, seg);
+  const bool separated = level.separated;
+  const double top_level = level.top_level;
+  const std::size_t n = heights.size();
   int count = 0;
   const std::vector<int> c = connected_components(m, seg.relief, &count);
   std::vector<double> top(std::size_t(count) + 1, -std::numeric_limits<double>::max());
@@ -1102,9 +1120,24 @@ void try_finer_detail_scale(const Mesh_arrays& input, const Extraction_options& 
   Extraction_output other = extract_at_scale(input, finer_options, smoothing_scale, bilaplacian, solver, progress,
                                              cache);
   spent += other.times;
-  if(other.status.success && other.segmentation.number_of_relief > 0 &&
-     relief_separation(other) > relief_separation(out))
-    out = std::move(other);
+  if(!other.status.success || other.segmentation.number_of_relief == 0 ||
+     !(relief_separation(other) > relief_separation(out)))
+    return;
+  // A finer run may stand out more clearly for having lost a relief (a low
+  // dome among four under random texture at 22,500 vertices: its first heights
+  // under the finer run's threshold, so its region is never refilled). It is
+  // not kept when the chosen run's relief that it leaves out, a ring away from
+  // its own, holds a region that would stand as a relief on its own there.
+  std::vector<char> left_out = out.segmentation.relief;
+  const std::vector<char> near_other = dilate(input, other.segmentation.relief, 1);
+  for(std::size_t i = 0; i < left_out.size(); ++i)
+    if(near_other[i])
+      left_out[i] = 0;
+  const double top_level = significance(input, out.heights, out.segmentation).top_level;
+  for(std::size_t i = 0; i < left_out.size(); ++i)
+    if(left_out[i] && out.segmentation.orientation * out.heights[i] >= top_level)
+      return;
+  out = std::move(other);
 }
 
 /// The whole extraction. On a closed surface the default smoothing scale, half
