@@ -1098,7 +1098,7 @@ inline double relief_separation(const Extraction_output& out)
 /// power of its cut-off on a curved base) bends less. The extraction is run
 /// again there, and the run whose relief stands out more clearly from its
 /// background (relief_separation()) is kept; a finer run that finds no relief
-/// is not. On the scan suite (`evaluate_extraction --suite scan`) the finer run
+/// is not, nor one that loses a relief region of the chosen run. On the scan suite (`evaluate_extraction --suite scan`) the finer run
 /// wins where the plateau comes too late (strokes and four reliefs on a sphere
 /// under periodic texture at 12 h: base error 7.8% and 9.2% before) and loses
 /// where it is right, its separation then being the lower.
