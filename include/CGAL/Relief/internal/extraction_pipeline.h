@@ -510,7 +510,9 @@ inline bool white_heights(const Mesh_arrays& m, const std::vector<double>& h, co
 class Rings_outside
 {
 public:
-  Rings_outside(const Mesh_arrays& m, const std::vector<char>& set) : m_mesh(m), m_set(set), m_stamp(m.number_of_vertices(), 0) {}
+  Rings_outside(const Mesh_arrays& m, const std::vector<char>& set)
+    : m_mesh(m), m_set(set), m_stamp(m.number_of_vertices(), 0)
+  {}
 
   template <typename F>
   void visit(std::size_t v, int rings, const F& f)
@@ -1098,10 +1100,11 @@ inline double relief_separation(const Extraction_output& out)
 /// power of its cut-off on a curved base) bends less. The extraction is run
 /// again there, and the run whose relief stands out more clearly from its
 /// background (relief_separation()) is kept; a finer run that finds no relief
-/// is not, nor one that loses a relief region of the chosen run. On the scan suite (`evaluate_extraction --suite scan`) the finer run
-/// wins where the plateau comes too late (strokes and four reliefs on a sphere
-/// under periodic texture at 12 h: base error 7.8% and 9.2% before) and loses
-/// where it is right, its separation then being the lower.
+/// is not, nor one that loses a relief region of the chosen run. On the scan
+/// suite (`evaluate_extraction --suite scan`) the finer run wins where the
+/// plateau comes too late (strokes and four reliefs on a sphere under periodic
+/// texture at 12 h: base error 7.8% and 9.2% before) and loses where it is
+/// right, its separation then being the lower.
 template <typename Solver>
 void try_finer_detail_scale(const Mesh_arrays& input, const Extraction_options& opt, double smoothing_scale,
                             const Bilaplacian_on_demand& bilaplacian, Solver& solver, const Progress& progress,
