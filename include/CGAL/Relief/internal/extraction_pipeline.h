@@ -1131,14 +1131,10 @@ void try_finer_detail_scale(const Mesh_arrays& input, const Extraction_options& 
   // under the finer run's threshold, so its region is never refilled). It is
   // not kept when the chosen run's relief that it leaves out, a ring away from
   // its own, holds a region that would stand as a relief on its own there.
-  std::vector<char> left_out = out.segmentation.relief;
   const std::vector<char> near_other = dilate(input, other.segmentation.relief, 1);
-  for(std::size_t i = 0; i < left_out.size(); ++i)
-    if(near_other[i])
-      left_out[i] = 0;
   const double top_level = significance(input, out.heights, out.segmentation).top_level;
-  for(std::size_t i = 0; i < left_out.size(); ++i)
-    if(left_out[i] && out.segmentation.orientation * out.heights[i] >= top_level)
+  for(std::size_t i = 0; i < near_other.size(); ++i)
+    if(out.segmentation.relief[i] && !near_other[i] && out.segmentation.orientation * out.heights[i] >= top_level)
       return;
   out = std::move(other);
 }
