@@ -589,6 +589,20 @@ TEST(ScanInput, FinerRunThatLosesAReliefIsNotKept)
   EXPECT_LE(q.base_error, 0.05);
 }
 
+TEST(ScanInput, WideDomesStandOutWhereTheMixtureDoesNotSeparate)
+{
+  // At 22,500 vertices under periodic texture the domes' slopes pull the
+  // mixture's relief mean within 4 background deviations: the relief was lost
+  // (IoU 0, base error 33%) although its tops stand 10 to 26 robust deviations
+  // of all the heights out
+  const RS::Case c = RS::labelled_case(RS::Base::sphere, RS::Shape::domes, true, 150, 0.15, false, 0.);
+  const Scan_quality q = run_scan_case(c);
+  EXPECT_EQ(q.components.found, 1);
+  EXPECT_EQ(q.components.spurious, 0);
+  EXPECT_GE(q.iou, 0.95);
+  EXPECT_LE(q.base_error, 0.05);
+}
+
 TEST(ScanInput, SeveralReliefsGetOneComponentEach)
 {
   const Scan_quality q = run_scan_case(scan_case(RS::Base::cylinder, RS::Shape::several, 0., false, 0.));
@@ -649,6 +663,9 @@ TEST(ScanInput, NoReliefIsAValidAnswer)
   for(const RS::Case& c : {scan_case(RS::Base::plane, RS::Shape::none, 0., false, 0.),
                            scan_case(RS::Base::plane, RS::Shape::none, 0., false, 0.03),
                            scan_case(RS::Base::saddle, RS::Shape::none, 0.15, true, 0.),
+                           // the base's own error is smooth, not Gaussian: a patch of it stands
+                           // 7 robust deviations of all the heights out
+                           scan_case(RS::Base::saddle, RS::Shape::none, 0., false, 0.),
                            scan_case(RS::Base::closed_sphere, RS::Shape::none, 0., false, 0.),
                            // the refill's region must not swallow a closed part chasing the noise
                            scan_case(RS::Base::closed_sphere, RS::Shape::none, 0., false, 0.03),

@@ -334,10 +334,28 @@ Solve_status choose_detail_scale(const Mesh_arrays& m, const Extraction_options&
 /// background heights (from their median absolute deviation): a smooth bump
 /// that the first base leaves in the background (inside a ring) widens the
 /// mixture's background component, not the median.
+///
+/// A mixture that does not separate may still hold a relief: wide domes whose
+/// slopes fill the relief component with low heights drag its mean down (on a
+/// textured sphere at 22,500 vertices, mean 0.002 against the tops' 0.011 to
+/// 0.028: 3.3 background deviations above the background's). Such a region is
+/// kept when the means still lie farther apart than the two halves of one
+/// Gaussian split at its median, 2 sqrt(2 / pi) / sqrt(1 - 2 / pi) = 2.65 of
+/// their deviations, and its top stands out of all the heights, by the same
+/// rule for n samples with the robust deviation of all of them (a relief only
+/// widens it). The mixture's soft split of one distribution stays far below
+/// that separation (0 to 0.94 on the no-relief surfaces of the scan suite's
+/// three instances, where regions of the low-pass's residue stood up to 2.7
+/// times that level: the residue is smooth, not Gaussian; the three lost
+/// reliefs: 3.1 to 3.9). It is asked over a surface whose fine detail was
+/// removed only, and while the regions leave most of the surface to the
+/// background (the median of all heights is then the background's).
 struct Significance
 {
-  bool separated = false; // the mixture's relief mean 4 background deviations above its background's
-  double top_level = 0.;  // the height a relief region's top must reach, along the relief's direction
+  bool separated = false;    // the mixture's relief mean 4 background deviations above its background's
+  double separation = 0.;    // the mixture's means apart, in background deviations (0 without a relief component)
+  double top_level = 0.;     // the height a relief region's top must reach, along the relief's direction
+  double outlier_level = 0.; // the height a region's top must reach when the mixture does not separate
 };
 
 /// The two tests above for the labels of `seg`.
@@ -351,27 +369,39 @@ inline Significance significance(const Mesh_arrays& m, const std::vector<double>
   const std::size_t n = heights.size();
   const std::size_t active = m.number_of_used_vertices();
   Significance out;
-  out.separated = f.has_relief_component && f.mean[1] >= f.mean[0] + 4. * sigma;
-  std::vector<double> background;
-  for(std::size_t i = 0; i < n; ++i)
-    if(m.valence(i) > 0 && !seg.relief[i])
-      background.push_back(seg.orientation * heights[i]);
-  const double median = quantile(background, 0.5);
-  for(double& x : background)
-    x = std::abs(x - median);
+  out.separation = f.has_relief_component ? (f.mean[1] - f.mean[0]) / sigma : 0.;
+  out.separated = out.separation >= 4.;
   // 1.4826 median absolute deviations: one deviation of a Gaussian
-  const double robust_sigma = 1.4826 * quantile(background, 0.5);
-  const double top_sigma = std::max(std::min(sigma, robust_sigma), rounding);
-  out.top_level = f.mean[0] + (std::sqrt(2. * std::log(double(std::max<std::size_t>(active, 2)))) + 2.) * top_sigma;
+  const auto median_and_robust_sigma = [&](bool background_only) {
+    std::vector<double> x;
+    for(std::size_t i = 0; i < n; ++i)
+      if(m.valence(i) > 0 && !(background_only && seg.relief[i]))
+        x.push_back(seg.orientation * heights[i]);
+    const double median = quantile(x, 0.5);
+    for(double& v : x)
+      v = std::abs(v - median);
+    return std::make_pair(median, 1.4826 * quantile(x, 0.5));
+  };
+  const double spread = std::sqrt(2. * std::log(double(std::max<std::size_t>(active, 2)))) + 2.;
+  const double robust_sigma = median_and_robust_sigma(true).second;
+  out.top_level = f.mean[0] + spread * std::max(std::min(sigma, robust_sigma), rounding);
+  const auto all = median_and_robust_sigma(false);
+  out.outlier_level = all.first + spread * std::max(all.second, rounding);
   return out;
 }
 
-/// Insignificant relief regions (see Significance) go back to the background.
-inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<double>& heights, Segmentation_output& seg)
+/// Insignificant relief regions (see Significance) go back to the background;
+/// `detail_removed` says whether the heights were measured over a surface whose
+/// fine detail was removed.
+inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<double>& heights, Segmentation_output& seg,
+                                    bool detail_removed = false)
 {
   const Significance level = significance(m, heights, seg);
-  const bool separated = level.separated;
-  const double top_level = level.top_level;
+  const double halves_of_one_gaussian = 2. * std::sqrt(2. / pi) / std::sqrt(1. - 2. / pi);
+  double top_level = level.separated ? level.top_level : std::numeric_limits<double>::infinity();
+  if(detail_removed && level.separation >= halves_of_one_gaussian &&
+     2 * seg.number_of_relief < m.number_of_used_vertices())
+    top_level = std::min(top_level, level.outlier_level);
   const std::size_t n = heights.size();
   int count = 0;
   const std::vector<int> c = connected_components(m, seg.relief, &count);
@@ -382,7 +412,7 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
   seg.number_of_relief = 0;
   for(std::size_t i = 0; i < n; ++i)
   {
-    if(c[i] > 0 && (!separated || top[std::size_t(c[i])] < top_level))
+    if(c[i] > 0 && top[std::size_t(c[i])] < top_level)
       seg.relief[i] = 0;
     seg.number_of_relief += seg.relief[i] != 0;
   }
@@ -790,7 +820,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // Nothing stands out of the first heights: there is no relief to refill under.
   if(!out.segmentation.user_threshold)
   {
-    keep_significant_relief(m, out.heights, out.segmentation);
+    keep_significant_relief(m, out.heights, out.segmentation, out.detail_scale > 0.);
     // The side carrying more height mass is not always the relief's: a relief
     // cut by the boundary pulls a wide shallow moat of the other sign around
     // it. When nothing stands out on that side, the other side is tried; its
@@ -800,7 +830,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     {
       Segmentation_output other =
         segment_core(out.heights, active, -out.segmentation.orientation, opt.height_threshold);
-      keep_significant_relief(m, out.heights, other);
+      keep_significant_relief(m, out.heights, other, out.detail_scale > 0.);
       if(other.number_of_relief > 0 && 2 * other.number_of_relief < m.number_of_used_vertices())
         out.segmentation = std::move(other);
     }
@@ -1077,7 +1107,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     if(out.refinement_rounds == 0 && search_first_heights_again)
       out.heights = heights_core(input, out.base);
     if(!out.segmentation.user_threshold)
-      keep_significant_relief(input, out.heights, out.segmentation);
+      keep_significant_relief(input, out.heights, out.segmentation, out.detail_scale > 0.);
     out.components = connected_components(input, out.segmentation.relief, &out.number_of_components);
     add_warnings(input, out);
   }
