@@ -366,6 +366,17 @@ Scan_quality run_scan_case(const RS::Case& c)
   return q;
 }
 
+/// The textured and noisy cases' bar: every relief found, nothing spurious,
+/// IoU >= 0.95, base error <= 5% of the relief height.
+void expect_at_the_scan_bar(const RS::Case& c, int reliefs)
+{
+  const Scan_quality q = run_scan_case(c);
+  EXPECT_EQ(q.components.found, reliefs) << c.label();
+  EXPECT_EQ(q.components.spurious, 0) << c.label();
+  EXPECT_GE(q.iou, 0.95) << c.label();
+  EXPECT_LE(q.base_error, 0.05) << c.label();
+}
+
 TEST(ScanInput, TexturedBackgroundStaysBackground)
 {
   // ten of the 40 textured cases of the evaluation, at least one per base (39 of the 40 meet the bar)
@@ -581,12 +592,7 @@ TEST(ScanInput, FinerRunThatLosesAReliefIsNotKept)
   // At 22,500 vertices under random texture the next finer detail scale's run
   // stands out more clearly for having lost a relief (IoU 0.76, 3 of 4 found,
   // base error 19% when it was kept)
-  const RS::Case c = RS::labelled_case(RS::Base::plane, RS::Shape::several, true, 150, 0.15, true, 0.);
-  const Scan_quality q = run_scan_case(c);
-  EXPECT_EQ(q.components.found, 4);
-  EXPECT_EQ(q.components.spurious, 0);
-  EXPECT_GE(q.iou, 0.95);
-  EXPECT_LE(q.base_error, 0.05);
+  expect_at_the_scan_bar(RS::labelled_case(RS::Base::plane, RS::Shape::several, true, 150, 0.15, true, 0.), 4);
 }
 
 TEST(ScanInput, WideDomesStandOutWhereTheMixtureDoesNotSeparate)
@@ -595,12 +601,7 @@ TEST(ScanInput, WideDomesStandOutWhereTheMixtureDoesNotSeparate)
   // mixture's relief mean within 4 background deviations: the relief was lost
   // (IoU 0, base error 33%) although its tops stand 10 to 26 robust deviations
   // of all the heights out
-  const RS::Case c = RS::labelled_case(RS::Base::sphere, RS::Shape::domes, true, 150, 0.15, false, 0.);
-  const Scan_quality q = run_scan_case(c);
-  EXPECT_EQ(q.components.found, 1);
-  EXPECT_EQ(q.components.spurious, 0);
-  EXPECT_GE(q.iou, 0.95);
-  EXPECT_LE(q.base_error, 0.05);
+  expect_at_the_scan_bar(RS::labelled_case(RS::Base::sphere, RS::Shape::domes, true, 150, 0.15, false, 0.), 1);
 }
 
 TEST(ScanInput, SeveralReliefsGetOneComponentEach)
