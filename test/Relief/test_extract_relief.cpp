@@ -529,6 +529,62 @@ TEST(ScanInput, HiddenFootJoinsTheReliefAndAnOffsetHoleDoesNot)
   EXPECT_LE(RI::grow_into_hidden_foot(m, texture_only, 1, mean_rings, reference_rings, kept), count[foot] / 20);
 }
 
+TEST(ScanInput, RegionsNoWiderThanACrestOfTheDetailAreDropped)
+{
+  namespace RI = CGAL::Relief::internal;
+  const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::plane, RS::Shape::none, false, 100));
+  const RI::Mesh_context<Mesh> context(g.mesh, get(CGAL::vertex_point, g.mesh));
+  const RI::Mesh_arrays& m = context.arrays;
+  const std::size_t n = m.number_of_vertices();
+  const double edge = m.mean_edge_length;
+  // a disc, a lone vertex and a patch of two rings around another vertex
+  const auto nearest = [&](double x, double y) {
+    std::size_t best = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(std::hypot(m.points[i].x() - x, m.points[i].y() - y) <
+         std::hypot(m.points[best].x() - x, m.points[best].y() - y))
+        best = i;
+    return best;
+  };
+  RI::Segmentation_output seg;
+  seg.relief.assign(n, 0);
+  std::vector<char> patch(n, 0), disc(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    disc[i] = std::hypot(m.points[i].x(), m.points[i].y()) < 0.3;
+  const std::size_t lone = nearest(0.7, 0.7);
+  patch[nearest(-0.7, 0.7)] = 1;
+  patch = RI::dilate(m, patch, 2);
+  for(std::size_t i = 0; i < n; ++i)
+    seg.relief[i] = disc[i] || patch[i] || i == lone;
+  const auto count_of = [&](const RI::Segmentation_output& s, const std::vector<char>& part) {
+    std::size_t k = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      k += s.relief[i] && part[i];
+    return k;
+  };
+  const std::size_t disc_size = std::size_t(std::count(disc.begin(), disc.end(), 1));
+  const std::size_t patch_size = std::size_t(std::count(patch.begin(), patch.end(), 1));
+  seg.number_of_relief = disc_size + patch_size + 1;
+  // crests of a detail 6 edges long cover about 7 edge lengths squared: the
+  // lone vertex (about 0.9) goes, the two rings (about 16) stay
+  RI::Segmentation_output six = seg;
+  RI::drop_regions_within_detail(m, 6. * edge, six);
+  EXPECT_FALSE(six.relief[lone]);
+  EXPECT_EQ(count_of(six, patch), patch_size);
+  EXPECT_EQ(count_of(six, disc), disc_size);
+  EXPECT_EQ(six.number_of_relief, disc_size + patch_size);
+  // at 12 edges (about 28) the two rings go too
+  RI::Segmentation_output twelve = seg;
+  RI::drop_regions_within_detail(m, 12. * edge, twelve);
+  EXPECT_EQ(count_of(twelve, patch), 0u);
+  EXPECT_EQ(twelve.number_of_relief, disc_size);
+  // without detail nothing is dropped
+  RI::Segmentation_output none = seg;
+  RI::drop_regions_within_detail(m, 0., none);
+  EXPECT_EQ(none.number_of_relief, seg.number_of_relief);
+  EXPECT_TRUE(none.relief[lone]);
+}
+
 TEST(ScanInput, GivenDetailScaleIsKept)
 {
   // the automatic choice may move to a finer scale after the fact; a given one never moves

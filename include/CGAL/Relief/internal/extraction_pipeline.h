@@ -420,6 +420,37 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
     seg.threshold = seg.orientation * std::numeric_limits<double>::infinity();
 }
 
+/// Relief regions no wider than a crest of the fine detail go back to the
+/// background: a texture of wavelength `detail_scale` has crests half as wide,
+/// a disc of area pi (detail_scale / 4)^2, and where the base is a little off
+/// such a crest stands above the level alone (one vertex beside a lowered ring
+/// on waves under periodic texture at 22,500 vertices). The relief was found
+/// on the surface without that detail, so a relief is wider.
+inline void drop_regions_within_detail(const Mesh_arrays& m, double detail_scale, Segmentation_output& seg)
+{
+  if(!(detail_scale > 0.) || seg.number_of_relief == 0)
+    return;
+  int count = 0;
+  const std::vector<int> c = connected_components(m, seg.relief, &count);
+  std::vector<double> area(std::size_t(count) + 1, 0.);
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+  {
+    const double third = face_normal(m, m.points, f).norm() / 6.;
+    for(std::size_t v : m.faces[f])
+      area[std::size_t(c[v])] += third;
+  }
+  const double crest_area = pi * std::pow(detail_scale / 4., 2);
+  seg.number_of_relief = 0;
+  for(std::size_t i = 0; i < c.size(); ++i)
+  {
+    if(c[i] > 0 && area[std::size_t(c[i])] < crest_area)
+      seg.relief[i] = 0;
+    seg.number_of_relief += seg.relief[i] != 0;
+  }
+  if(seg.number_of_relief == 0)
+    seg.threshold = seg.orientation * std::numeric_limits<double>::infinity();
+}
+
 inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m, const std::vector<double>& heights,
                                                            const std::vector<int>& components, int count)
 {
@@ -1107,7 +1138,10 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     if(out.refinement_rounds == 0 && search_first_heights_again)
       out.heights = heights_core(input, out.base);
     if(!out.segmentation.user_threshold)
+    {
       keep_significant_relief(input, out.heights, out.segmentation, out.detail_scale > 0.);
+      drop_regions_within_detail(input, out.detail_scale, out.segmentation);
+    }
     out.components = connected_components(input, out.segmentation.relief, &out.number_of_components);
     add_warnings(input, out);
   }
