@@ -355,12 +355,13 @@ struct Significance
   bool separated = false;    // the mixture's relief mean 4 background deviations above its background's
   double separation = 0.;    // the mixture's means apart, in background deviations (0 without a relief component)
   double top_level = 0.;     // the height a relief region's top must reach, along the relief's direction
-  double outlier_level = 0.; // the height a region's top must reach when the mixture does not separate
+  double outlier_level = std::numeric_limits<double>::infinity(); // the level where the mixture does not separate
 };
 
-/// The two tests above for the labels of `seg`.
+/// The tests above for the labels of `seg`; the outlier level only where
+/// `detail_removed` and the other conditions let it apply.
 inline Significance significance(const Mesh_arrays& m, const std::vector<double>& heights,
-                                 const Segmentation_output& seg)
+                                 const Segmentation_output& seg, bool detail_removed = false)
 {
   const Mixture_fit& f = seg.mixture;
   // below sqrt(machine epsilon) of the size, heights are the solvers' rounding
@@ -385,8 +386,12 @@ inline Significance significance(const Mesh_arrays& m, const std::vector<double>
   const double spread = std::sqrt(2. * std::log(double(std::max<std::size_t>(active, 2)))) + 2.;
   const double robust_sigma = median_and_robust_sigma(true).second;
   out.top_level = f.mean[0] + spread * std::max(std::min(sigma, robust_sigma), rounding);
-  const auto all = median_and_robust_sigma(false);
-  out.outlier_level = all.first + spread * std::max(all.second, rounding);
+  const double halves_of_one_gaussian = 2. * std::sqrt(2. / pi) / std::sqrt(1. - 2. / pi);
+  if(detail_removed && out.separation >= halves_of_one_gaussian && 2 * seg.number_of_relief < active)
+  {
+    const auto all = median_and_robust_sigma(false);
+    out.outlier_level = all.first + spread * std::max(all.second, rounding);
+  }
   return out;
 }
 
@@ -396,12 +401,9 @@ inline Significance significance(const Mesh_arrays& m, const std::vector<double>
 inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<double>& heights, Segmentation_output& seg,
                                     bool detail_removed = false)
 {
-  const Significance level = significance(m, heights, seg);
-  const double halves_of_one_gaussian = 2. * std::sqrt(2. / pi) / std::sqrt(1. - 2. / pi);
-  double top_level = level.separated ? level.top_level : std::numeric_limits<double>::infinity();
-  if(detail_removed && level.separation >= halves_of_one_gaussian &&
-     2 * seg.number_of_relief < m.number_of_used_vertices())
-    top_level = std::min(top_level, level.outlier_level);
+  const Significance level = significance(m, heights, seg, detail_removed);
+  const double top_level =
+    std::min(level.separated ? level.top_level : std::numeric_limits<double>::infinity(), level.outlier_level);
   const std::size_t n = heights.size();
   int count = 0;
   const std::vector<int> c = connected_components(m, seg.relief, &count);
