@@ -395,6 +395,22 @@ inline Significance significance(const Mesh_arrays& m, const std::vector<double>
   return out;
 }
 
+/// The relief components `c` of `seg` (ids from 1) for which `drops(id)` go
+/// back to the background; with none left the threshold is infinite.
+template <typename Drops>
+void drop_components(const std::vector<int>& c, const Drops& drops, Segmentation_output& seg)
+{
+  seg.number_of_relief = 0;
+  for(std::size_t i = 0; i < c.size(); ++i)
+  {
+    if(c[i] > 0 && drops(c[i]))
+      seg.relief[i] = 0;
+    seg.number_of_relief += seg.relief[i] != 0;
+  }
+  if(seg.number_of_relief == 0)
+    seg.threshold = seg.orientation * std::numeric_limits<double>::infinity();
+}
+
 /// Insignificant relief regions (see Significance) go back to the background;
 /// `detail_removed` says whether the heights were measured over a surface whose
 /// fine detail was removed.
@@ -411,15 +427,7 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
   for(std::size_t i = 0; i < n; ++i)
     if(c[i] > 0)
       top[std::size_t(c[i])] = std::max(top[std::size_t(c[i])], seg.orientation * heights[i]);
-  seg.number_of_relief = 0;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    if(c[i] > 0 && top[std::size_t(c[i])] < top_level)
-      seg.relief[i] = 0;
-    seg.number_of_relief += seg.relief[i] != 0;
-  }
-  if(seg.number_of_relief == 0)
-    seg.threshold = seg.orientation * std::numeric_limits<double>::infinity();
+  drop_components(c, [&](int k) { return top[std::size_t(k)] < top_level; }, seg);
 }
 
 /// Relief regions no wider than a crest of the fine detail go back to the
@@ -442,15 +450,7 @@ inline void drop_regions_within_detail(const Mesh_arrays& m, double detail_scale
       area[std::size_t(c[v])] += third;
   }
   const double crest_area = pi * std::pow(detail_scale / 4., 2);
-  seg.number_of_relief = 0;
-  for(std::size_t i = 0; i < c.size(); ++i)
-  {
-    if(c[i] > 0 && area[std::size_t(c[i])] < crest_area)
-      seg.relief[i] = 0;
-    seg.number_of_relief += seg.relief[i] != 0;
-  }
-  if(seg.number_of_relief == 0)
-    seg.threshold = seg.orientation * std::numeric_limits<double>::infinity();
+  drop_components(c, [&](int k) { return area[std::size_t(k)] < crest_area; }, seg);
 }
 
 inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m, const std::vector<double>& heights,
