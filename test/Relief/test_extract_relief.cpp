@@ -660,6 +660,15 @@ TEST(ScanInput, WideDomesStandOutWhereTheMixtureDoesNotSeparate)
   expect_at_the_scan_bar(RS::labelled_case(RS::Base::sphere, RS::Shape::domes, true, 150, 0.15, false, 0.), 1);
 }
 
+TEST(ScanInput, BaseUnderDomesSideBySideFollowsTheirHiddenFoot)
+{
+  // At 22,500 vertices under periodic texture the region's rim lay on the
+  // domes' feet, which the texture hides, and the surface fitted around it bent
+  // the base down under all of them (IoU 0.886, base error 12.8%) until the
+  // region grew with the foot and was refilled
+  expect_at_the_scan_bar(RS::labelled_case(RS::Base::waves, RS::Shape::domes, true, 150, 0.15, false, 0.), 1);
+}
+
 TEST(ScanInput, SeveralReliefsGetOneComponentEach)
 {
   const Scan_quality q = run_scan_case(scan_case(RS::Base::cylinder, RS::Shape::several, 0., false, 0.));

@@ -704,6 +704,30 @@ inline std::size_t grow_into_hidden_foot(const Mesh_arrays& m, const std::vector
   }
 }
 
+/// The outer `rings` rings of `region` (`band`), which were background when
+/// it was grown, and the spread of the heights there: those below the base
+/// (against the relief's `orientation`) show the fill's error and the noise,
+/// and cannot come from a relief's foot, which only rises; the other half of
+/// the band is symmetric noise, hence the factor 2.
+inline double band_spread(const Mesh_arrays& m, const std::vector<char>& region, int rings,
+                          const std::vector<double>& h, int orientation, std::vector<char>& band)
+{
+  const std::size_t n = m.number_of_vertices();
+  const std::vector<char> core = dilate(m, region, rings, false);
+  band.assign(n, 0);
+  double below_sum = 0.;
+  std::size_t band_count = 0;
+  for(std::size_t i = 0; i < n; ++i)
+    if(region[i] && !core[i])
+    {
+      band[i] = 1;
+      const double g = orientation * h[i];
+      below_sum += g < 0. ? g * g : 0.;
+      ++band_count;
+    }
+  return band_count > 0 ? std::sqrt(2. * below_sum / double(band_count)) : 0.;
+}
+
 template <typename Solver>
 Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_options& opt, double smoothing_scale,
                                    const Bilaplacian_on_demand& bilaplacian, Solver& solver, const Progress& progress,
@@ -1018,20 +1042,8 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     // and the noise, and cannot come from the relief's foot, which only rises.
     // The side is the one the relief was found on: the refill refines it.
     const int orientation = out.segmentation.orientation;
-    const std::vector<char> core = dilate(m, region, rings, false);
-    std::vector<char> band(n, 0);
-    double below_sum = 0.;
-    std::size_t band_count = 0;
-    for(std::size_t i = 0; i < n; ++i)
-      if(region[i] && !core[i])
-      {
-        band[i] = 1;
-        const double g = orientation * h[i];
-        below_sum += g < 0. ? g * g : 0.;
-        ++band_count;
-      }
-    // the other half of the band is symmetric noise, hence the factor 2
-    const double band_sigma = band_count > 0 ? std::sqrt(2. * below_sum / double(band_count)) : 0.;
+    std::vector<char> band;
+    const double band_sigma = band_spread(m, region, rings, h, orientation, band);
     // A clean surface (no detail scale) has no scan noise: the few heights of
     // its fill's error below the base would pass for white on a small band.
     const bool white_band = smooth_fill && white_heights(m, h, band, orientation);
@@ -1128,12 +1140,74 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // over a texture's wavelength (at most the detail scale) and their reference
   // within the fill's cut-off (twice the detail scale), the distance at which
   // the background's own shape was fitted.
+  //
+  // A region whose rim lies on that foot bends its base down to it: the
+  // surface fitted around the region (a cubic over the band) follows the foot
+  // and carries the bend under the whole region (lowered domes side by side on
+  // waves under periodic texture at 22,500 vertices: base error 12.8% of the
+  // relief's height). So while the foot grows the relief out of the region, the
+  // region grows with it and is refilled, and the relief is sought again on the
+  // new heights, until the foot stays within the region or a refill moves the
+  // base by less than the accuracy asked of it (1% of the relief's height, RMS
+  // over the region), at most as many times as the rounds above may run. At
+  // 22,500 vertices the domes on waves took up to 6 refills (base error 0.8%),
+  // those on a plane 3 (9.8% before, 4.5%).
   if(out.status.success && smooth_fill && out.refinement_rounds > 0 && !out.segmentation.user_threshold &&
      out.segmentation.number_of_relief > 0)
   {
     const int mean_rings = std::max(1, int(std::ceil(0.5 * out.detail_scale / input.mean_edge_length)));
-    out.segmentation.number_of_relief += grow_into_hidden_foot(input, out.heights, out.segmentation.orientation,
-                                                               mean_rings, band_rings, out.segmentation.relief);
+    const int orientation = out.segmentation.orientation;
+    bool settled = false;
+    for(int refill = 0;; ++refill)
+    {
+      const std::size_t added =
+        grow_into_hidden_foot(input, out.heights, orientation, mean_rings, band_rings, out.segmentation.relief);
+      out.segmentation.number_of_relief += added;
+      if(added == 0 || settled || refill == opt.refinement_iterations)
+        break;
+      std::vector<char> grown = dilate(m, out.segmentation.relief, rings);
+      bool grew = false;
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        if(fixed[i] || region[i])
+          grown[i] = !fixed[i];
+        else
+          grew = grew || grown[i];
+      }
+      if(!grew || !every_free_component_is_anchored(m, pinned_outside(m, grown, fixed)))
+        break;
+      std::vector<Vec3> base = input.points;
+      const Solve_status s =
+        smoothing_fill_core(input, grown, base, solver, bilaplacian(), data_weight, fixed, band_rings, 3);
+      if(!s.success)
+      {
+        out.status = s;
+        break;
+      }
+      region.swap(grown);
+      double moved = 0.;
+      std::size_t moved_count = 0;
+      std::vector<double> relief_heights;
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        if(region[i])
+        {
+          moved += (base[i] - out.base[i]).squaredNorm();
+          ++moved_count;
+        }
+        if(out.segmentation.relief[i])
+          relief_heights.push_back(orientation * out.heights[i]);
+      }
+      const double rms_moved = std::sqrt(moved / double(std::max<std::size_t>(moved_count, 1)));
+      const double accuracy = 0.01 * quantile(relief_heights, 0.99);
+      out.base.swap(base);
+      out.heights = heights_core(input, out.base);
+      settled = rms_moved <= accuracy;
+      std::vector<char> band;
+      out.segmentation = segment_core(out.heights, active, orientation, opt.height_threshold,
+                                      band_spread(m, region, rings, out.heights, orientation, band));
+      ++out.refinement_rounds;
+    }
   }
   if(out.status.success)
   {
