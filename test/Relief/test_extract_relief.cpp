@@ -667,6 +667,9 @@ TEST(ScanInput, BaseUnderDomesSideBySideFollowsTheirHiddenFoot)
   // the base down under all of them (IoU 0.886, base error 12.8%) until the
   // region grew with the foot and was refilled
   expect_at_the_scan_bar(RS::labelled_case(RS::Base::waves, RS::Shape::domes, true, 150, 0.15, false, 0.), 1);
+  // at 40,000 vertices under noise the base moved little between two refills
+  // and then more again: stopping there left it at 8.9% (IoU 0.927)
+  expect_at_the_scan_bar(RS::labelled_case(RS::Base::saddle, RS::Shape::domes, true, 200, 0., false, 0.03), 1);
 }
 
 TEST(ScanInput, SeveralReliefsGetOneComponentEach)

@@ -1147,23 +1147,25 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
   // waves under periodic texture at 22,500 vertices: base error 12.8% of the
   // relief's height). So while the foot grows the relief out of the region, the
   // region grows with it and is refilled, and the relief is sought again on the
-  // new heights, until the foot stays within the region or a refill moves the
-  // base by less than the accuracy asked of it (1% of the relief's height, RMS
-  // over the region), at most as many times as the rounds above may run. At
-  // 22,500 vertices the domes on waves took up to 6 refills (base error 0.8%),
-  // those on a plane 3 (9.8% before, 4.5%).
+  // new heights, until the foot stays within the region, at most as many times
+  // as the rounds above may run. The base does not settle before: between two
+  // refills it may move by less than 1% of the relief's height and by more again
+  // once the region has grown on (lowered domes on a noisy saddle at 40,000
+  // vertices: stopped there, base error 8.9%; 1.1% once the foot stayed
+  // within the region, after 8 to 11 refills). At 22,500
+  // vertices the domes on a plane under periodic texture took 7 refills (base
+  // error 9.8% before, 3.4%).
   if(out.status.success && smooth_fill && out.refinement_rounds > 0 && !out.segmentation.user_threshold &&
      out.segmentation.number_of_relief > 0)
   {
     const int mean_rings = std::max(1, int(std::ceil(0.5 * out.detail_scale / input.mean_edge_length)));
     const int orientation = out.segmentation.orientation;
-    bool settled = false;
     for(int refill = 0;; ++refill)
     {
       const std::size_t added =
         grow_into_hidden_foot(input, out.heights, orientation, mean_rings, band_rings, out.segmentation.relief);
       out.segmentation.number_of_relief += added;
-      if(added == 0 || settled || refill == opt.refinement_iterations)
+      if(added == 0 || refill == opt.refinement_iterations)
         break;
       std::vector<char> grown = dilate(m, out.segmentation.relief, rings);
       bool grew = false;
@@ -1185,24 +1187,8 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
         break;
       }
       region.swap(grown);
-      double moved = 0.;
-      std::size_t moved_count = 0;
-      std::vector<double> relief_heights;
-      for(std::size_t i = 0; i < n; ++i)
-      {
-        if(region[i])
-        {
-          moved += (base[i] - out.base[i]).squaredNorm();
-          ++moved_count;
-        }
-        if(out.segmentation.relief[i])
-          relief_heights.push_back(orientation * out.heights[i]);
-      }
-      const double rms_moved = std::sqrt(moved / double(std::max<std::size_t>(moved_count, 1)));
-      const double accuracy = 0.01 * quantile(relief_heights, 0.99);
       out.base.swap(base);
       out.heights = heights_core(input, out.base);
-      settled = rms_moved <= accuracy;
       std::vector<char> band;
       out.segmentation = segment_core(out.heights, active, orientation, opt.height_threshold,
                                       band_spread(m, region, rings, out.heights, orientation, band));
