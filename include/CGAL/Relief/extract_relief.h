@@ -89,7 +89,8 @@ struct Extraction_result : Segmentation_result
   /// covering most of the surface, a relief barely above the background, no relief
   /// found on a surface that has almost no background to compare with.
   std::vector<std::string> warnings;
-  /// Rounds of base refill that were run.
+  /// Rounds of base refill that were run, the refills that follow a relief's
+  /// hidden foot over a textured or noisy background included.
   int refinement_rounds = 0;
   /// Time of each stage.
   Extraction_times times;
@@ -125,7 +126,8 @@ struct Extraction_result : Segmentation_result
 /// @param np optional named parameters: all those of the stages, and
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{refinement_iterations}
-///     \cgalParamDescription{the largest number of refill rounds; 0 gives the paper's method alone}
+///     \cgalParamDescription{the largest number of refill rounds while the region grows, and of the refills
+///       that follow a relief's foot hidden by texture or noise; 0 gives the paper's method alone}
 ///     \cgalParamType{int}
 ///     \cgalParamDefault{12}
 ///   \cgalParamNEnd
