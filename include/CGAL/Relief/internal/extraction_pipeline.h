@@ -430,6 +430,20 @@ inline void keep_significant_relief(const Mesh_arrays& m, const std::vector<doub
   drop_components(c, [&](int k) { return top[std::size_t(k)] < top_level; }, seg);
 }
 
+/// The area of each component of `components` (ids from 1 to `count`, 0 the
+/// background, at index 0): a third of each face's area to each of its vertices.
+inline std::vector<double> component_areas(const Mesh_arrays& m, const std::vector<int>& components, int count)
+{
+  std::vector<double> area(std::size_t(std::max(count, 0)) + 1, 0.);
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+  {
+    const double third = face_normal(m, m.points, f).norm() / 6.;
+    for(std::size_t v : m.faces[f])
+      area[std::size_t(std::max(components[v], 0))] += third;
+  }
+  return area;
+}
+
 /// Relief regions no wider than a crest of the fine detail go back to the
 /// background: a texture of wavelength `detail_scale` has crests half as wide,
 /// a disc of area pi (detail_scale / 4)^2, and where the base is a little off
@@ -442,13 +456,7 @@ inline void drop_regions_within_detail(const Mesh_arrays& m, double detail_scale
     return;
   int count = 0;
   const std::vector<int> c = connected_components(m, seg.relief, &count);
-  std::vector<double> area(std::size_t(count) + 1, 0.);
-  for(std::size_t f = 0; f < m.faces.size(); ++f)
-  {
-    const double third = face_normal(m, m.points, f).norm() / 6.;
-    for(std::size_t v : m.faces[f])
-      area[std::size_t(c[v])] += third;
-  }
+  const std::vector<double> area = component_areas(m, c, count);
   const double crest_area = pi * std::pow(detail_scale / 4., 2);
   drop_components(c, [&](int k) { return area[std::size_t(k)] < crest_area; }, seg);
 }
@@ -459,14 +467,11 @@ inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m,
   std::vector<Component_summary> s(components.size() == m.number_of_vertices() ? std::size_t(std::max(count, 0)) : 0);
   if(s.empty())
     return s;
+  const std::vector<double> area = component_areas(m, components, count);
   for(std::size_t k = 0; k < s.size(); ++k)
-    s[k].id = int(k) + 1;
-  for(const auto& f : m.faces)
   {
-    const double third = face_normal(m, m.points, std::size_t(&f - m.faces.data())).norm() / 6.;
-    for(std::size_t v : f)
-      if(components[v] > 0)
-        s[std::size_t(components[v] - 1)].area += third;
+    s[k].id = int(k) + 1;
+    s[k].area = area[k + 1];
   }
   for(std::size_t i = 0; i < components.size(); ++i)
   {
@@ -704,23 +709,25 @@ inline std::size_t grow_into_hidden_foot(const Mesh_arrays& m, const std::vector
   }
 }
 
-/// The outer `rings` rings of `region` (`band`), which were background when
-/// it was grown, and the spread of the heights there: those below the base
-/// (against the relief's `orientation`) show the fill's error and the noise,
-/// and cannot come from a relief's foot, which only rises; the other half of
-/// the band is symmetric noise, hence the factor 2.
+/// The spread of the heights over the outer `rings` rings of `region` (in
+/// `band` if given), which were background when it was grown: those below the
+/// base (against the relief's `orientation`) show the fill's error and the
+/// noise, and cannot come from a relief's foot, which only rises; the other
+/// half of the band is symmetric noise, hence the factor 2.
 inline double band_spread(const Mesh_arrays& m, const std::vector<char>& region, int rings,
-                          const std::vector<double>& h, int orientation, std::vector<char>& band)
+                          const std::vector<double>& h, int orientation, std::vector<char>* band = nullptr)
 {
   const std::size_t n = m.number_of_vertices();
   const std::vector<char> core = dilate(m, region, rings, false);
-  band.assign(n, 0);
+  if(band)
+    band->assign(n, 0);
   double below_sum = 0.;
   std::size_t band_count = 0;
   for(std::size_t i = 0; i < n; ++i)
     if(region[i] && !core[i])
     {
-      band[i] = 1;
+      if(band)
+        (*band)[i] = 1;
       const double g = orientation * h[i];
       below_sum += g < 0. ? g * g : 0.;
       ++band_count;
@@ -1043,7 +1050,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     // The side is the one the relief was found on: the refill refines it.
     const int orientation = out.segmentation.orientation;
     std::vector<char> band;
-    const double band_sigma = band_spread(m, region, rings, h, orientation, band);
+    const double band_sigma = band_spread(m, region, rings, h, orientation, &band);
     // A clean surface (no detail scale) has no scan noise: the few heights of
     // its fill's error below the base would pass for white on a small band.
     const bool white_band = smooth_fill && white_heights(m, h, band, orientation);
@@ -1189,9 +1196,8 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
       region.swap(grown);
       out.base.swap(base);
       out.heights = heights_core(input, out.base);
-      std::vector<char> band;
       out.segmentation = segment_core(out.heights, active, orientation, opt.height_threshold,
-                                      band_spread(m, region, rings, out.heights, orientation, band));
+                                      band_spread(m, region, rings, out.heights, orientation));
       ++out.refinement_rounds;
     }
   }
