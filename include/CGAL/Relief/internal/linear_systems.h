@@ -175,25 +175,29 @@ public:
 /// `SimplicialLDLT`. CHOLMOD's supernodes turn a large factorization into dense
 /// BLAS blocks; on a small one its analysis and workspace cost more than they
 /// save. Where the two cross depends on the stencil, whose width sets the
-/// factor's fill (`bench_extraction --benchmark_filter=SolverThreshold`, one
-/// factorization and three solves pinned on a plane's border, CHOLMOD's time
-/// over `SimplicialLDLT`'s, both in one run): the bilaplacian (19 nonzeros per
-/// column) 1.45 at 30K nonzeros, 1.12 at 69K, 0.71 at 194K, 0.52 at 383K, 0.41
-/// at 1.2M; the graph Laplacian (7 per column) 1.10 at 25K, 2.20 at 69K, 1.40 at
-/// 278K, 1.26 at 418K, 0.93 at 855K. There the bilaplacian crosses at about
-/// 90K nonzeros. But that loop factors one pattern again and again, and an
-/// extraction factors each system once, into fresh memory: sent to CHOLMOD
-/// from there, the 60K extraction's eq. (1) system (133K nonzeros) made its
-/// smoothing slower, 0.052 against 0.049 s (medians of ten, two alternating
-/// runs), though faster with glibc keeping freed memory (43 against 50 ms).
-/// By default a system goes to CHOLMOD when its nonzeros times its nonzeros
-/// per column reach 4 10^6 (the bilaplacian from about 210K nonzeros, the
-/// Laplacian from about 570K). CHOLMOD picks supernodal or simplicial by its
-/// own rule; one fill-reducing ordering is computed, not CHOLMOD's default of
-/// several: AMD, whose analysis is cheap, below ten million nonzeros; METIS
-/// beyond, where its smaller factor is worth its slower analysis (the
-/// bilaplacian at a million vertices, 19M nonzeros: equal total time, 1.35 GB of
-/// factor against 1.9 GB; the Laplacian there, 7M nonzeros: 12.2 s against 8.1 s).
+/// factor's fill, and on the machine (`bench_extraction
+/// --benchmark_filter=SolverThreshold`, one factorization and three solves
+/// pinned on a plane's border, CHOLMOD's time over `SimplicialLDLT`'s, both in
+/// one run, on the machine of the reference timings): the bilaplacian (19
+/// nonzeros per column) 0.91 at 30K nonzeros, 0.72 at 69K, 0.47 at 194K, 0.21
+/// at 1.2M; the graph Laplacian (7 per column) 1.13 at 25K, 1.37 at 69K, 1.10
+/// at 136K, 0.93 at 278K, 0.80 at 418K. A measure of a factor's work must then
+/// weigh the stencil more than the nonzeros do: by default a system goes to
+/// CHOLMOD when its nonzeros times the square of its nonzeros per column reach
+/// 1.5 10^7 (the bilaplacian from about 42K nonzeros, the Laplacian from about
+/// 310K). An extraction factors each system once, into fresh memory, which
+/// that loop does not: measured there, the rule sent the 60K extraction's
+/// eq. (1) system (6,917 seeds, 133K nonzeros) to CHOLMOD and took the
+/// extraction's median from 0.158 to 0.142 s (two alternating runs of eleven).
+/// A machine whose `SimplicialLDLT` ran faster had put the crossings higher
+/// (the bilaplacian at about 90K nonzeros, the Laplacian above 800K), and the
+/// rule there at nonzeros times nonzeros per column from 4 10^6. CHOLMOD
+/// picks supernodal or simplicial by its own rule; one fill-reducing ordering
+/// is computed, not CHOLMOD's default of several: AMD, whose analysis is
+/// cheap, below ten million nonzeros; METIS beyond, where its smaller factor
+/// is worth its slower analysis (the bilaplacian at a million vertices, 19M
+/// nonzeros: equal total time, 1.35 GB of factor against 1.9 GB; the Laplacian
+/// there, 7M nonzeros: 12.2 s against 8.1 s).
 /// A matrix with the pattern of one of the last two analysed reuses its
 /// analysis (the detail-scale search refactors one pattern with other weights;
 /// the refill alternates two). `SimplicialLDLT` likewise keeps the ordering of
@@ -206,9 +210,10 @@ public:
   using Vector = CGAL::Eigen_vector<double>;
   using NT = double;
   static constexpr Eigen::Index nested_dissection_from = 10000000;
-  static constexpr double cholmod_from_work = 4e6;
+  static constexpr double cholmod_from_work = 1.5e7;
 
-  /// Systems whose nonzeros times nonzeros per column reach `cholmod_from_work` go to CHOLMOD.
+  /// Systems whose nonzeros times the square of their nonzeros per column
+  /// reach `cholmod_from_work` go to CHOLMOD.
   Cholmod_solver() : m_state(std::make_shared<State>()) {}
 
   /// Systems with at least `cholmod_from_nonzeros` nonzeros go to CHOLMOD.
@@ -244,8 +249,8 @@ public:
     {
       s.cholmod.reset();
       // The refill's position round and its cotangent fill factor one pattern:
-      // its ordering (a quarter of either factorization at 15K vertices) is
-      // computed once.
+      // its ordering (a quarter of either factorization on a region of 2,661
+      // unknowns) is computed once.
       if(!s.ldlt || !same_pattern(s.ldlt_analysed, M))
       {
         s.ldlt = std::make_unique<Ldlt>();
@@ -366,7 +371,8 @@ private:
   {
     if(m_cholmod_from >= 0)
       return nonzeros < m_cholmod_from;
-    return double(nonzeros) * double(nonzeros) < cholmod_from_work * double(std::max<Eigen::Index>(columns, 1));
+    const double per_column = double(nonzeros) / double(std::max<Eigen::Index>(columns, 1));
+    return double(nonzeros) * per_column * per_column < cholmod_from_work;
   }
 
   struct Pattern
