@@ -529,6 +529,19 @@ TEST(ScanInput, HiddenFootJoinsTheReliefAndAnOffsetHoleDoesNot)
   EXPECT_LE(RI::grow_into_hidden_foot(m, texture_only, 1, mean_rings, reference_rings, kept), count[foot] / 20);
 }
 
+namespace {
+// the vertex of `m` nearest to (x, y) in the plane z = 0
+std::size_t nearest_vertex(const CGAL::Relief::internal::Mesh_arrays& m, double x, double y)
+{
+  std::size_t best = 0;
+  for(std::size_t i = 0; i < m.number_of_vertices(); ++i)
+    if(std::hypot(m.points[i].x() - x, m.points[i].y() - y) <
+       std::hypot(m.points[best].x() - x, m.points[best].y() - y))
+      best = i;
+  return best;
+}
+} // namespace
+
 TEST(ScanInput, RegionsNoWiderThanACrestOfTheDetailAreDropped)
 {
   namespace RI = CGAL::Relief::internal;
@@ -538,14 +551,7 @@ TEST(ScanInput, RegionsNoWiderThanACrestOfTheDetailAreDropped)
   const std::size_t n = m.number_of_vertices();
   const double edge = m.mean_edge_length;
   // a disc, a lone vertex and a patch of two rings around another vertex
-  const auto nearest = [&](double x, double y) {
-    std::size_t best = 0;
-    for(std::size_t i = 0; i < n; ++i)
-      if(std::hypot(m.points[i].x() - x, m.points[i].y() - y) <
-         std::hypot(m.points[best].x() - x, m.points[best].y() - y))
-        best = i;
-    return best;
-  };
+  const auto nearest = [&](double x, double y) { return nearest_vertex(m, x, y); };
   RI::Segmentation_output seg;
   seg.relief.assign(n, 0);
   std::vector<char> patch(n, 0), disc(n, 0);
@@ -583,6 +589,55 @@ TEST(ScanInput, RegionsNoWiderThanACrestOfTheDetailAreDropped)
   RI::drop_regions_within_detail(m, 0., none);
   EXPECT_EQ(none.number_of_relief, seg.number_of_relief);
   EXPECT_TRUE(none.relief[lone]);
+}
+
+TEST(ScanInput, EnclosedHolesNoWiderThanACrestOfTheDetailAreFilled)
+{
+  namespace RI = CGAL::Relief::internal;
+  const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::plane, RS::Shape::none, false, 100));
+  const RI::Mesh_context<Mesh> context(g.mesh, get(CGAL::vertex_point, g.mesh));
+  const RI::Mesh_arrays& m = context.arrays;
+  const std::size_t n = m.number_of_vertices();
+  const double edge = m.mean_edge_length;
+  // a disc with a hole of one vertex and a hole of two rings around another
+  // vertex, and a strip along the boundary with a notch of one boundary vertex
+  RI::Segmentation_output seg;
+  seg.relief.assign(n, 0);
+  const std::size_t lone = nearest_vertex(m, 0.1, 0.);
+  std::vector<char> patch(n, 0);
+  patch[nearest_vertex(m, -0.1, 0.05)] = 1;
+  patch = RI::dilate(m, patch, 2);
+  const std::size_t notch = nearest_vertex(m, 1., 0.);
+  ASSERT_TRUE(m.on_border[notch]);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const bool disc = std::hypot(m.points[i].x(), m.points[i].y()) < 0.3;
+    const bool strip = m.points[i].x() > 0.9;
+    seg.relief[i] = (disc && !patch[i] && i != lone) || (strip && i != notch);
+  }
+  seg.number_of_relief = std::size_t(std::count(seg.relief.begin(), seg.relief.end(), 1));
+  const std::size_t patch_size = std::size_t(std::count(patch.begin(), patch.end(), 1));
+  // crests of a detail 6 edges long cover about 7 edge lengths squared: the
+  // hole of one vertex (about 0.9) is filled, that of two rings (about 16) and
+  // the notch on the boundary stay
+  RI::Segmentation_output six = seg;
+  RI::fill_holes_within_detail(m, 6. * edge, six);
+  EXPECT_TRUE(six.relief[lone]);
+  EXPECT_FALSE(six.relief[notch]);
+  for(std::size_t i = 0; i < n; ++i)
+    if(patch[i])
+      EXPECT_FALSE(six.relief[i]);
+  EXPECT_EQ(six.number_of_relief, seg.number_of_relief + 1);
+  // at 12 edges (about 28) the hole of two rings is filled too, the notch stays
+  RI::Segmentation_output twelve = seg;
+  RI::fill_holes_within_detail(m, 12. * edge, twelve);
+  EXPECT_FALSE(twelve.relief[notch]);
+  EXPECT_EQ(twelve.number_of_relief, seg.number_of_relief + 1 + patch_size);
+  // without detail nothing is filled
+  RI::Segmentation_output none = seg;
+  RI::fill_holes_within_detail(m, 0., none);
+  EXPECT_EQ(none.number_of_relief, seg.number_of_relief);
+  EXPECT_FALSE(none.relief[lone]);
 }
 
 TEST(ScanInput, GivenDetailScaleIsKept)

@@ -461,6 +461,39 @@ inline void drop_regions_within_detail(const Mesh_arrays& m, double detail_scale
   drop_components(c, [&](int k) { return area[std::size_t(k)] < crest_area; }, seg);
 }
 
+/// Background regions enclosed by the relief and no wider than a crest of the
+/// fine detail join the relief: there a trough of the texture sinks a relief's
+/// low part (the saddle between two overlapping domes) under the threshold,
+/// and the relief, found on the surface without that detail, cannot enclose a
+/// background that narrow. The largest background region and those reaching
+/// the boundary stay.
+inline void fill_holes_within_detail(const Mesh_arrays& m, double detail_scale, Segmentation_output& seg)
+{
+  if(!(detail_scale > 0.) || seg.number_of_relief == 0)
+    return;
+  const std::size_t n = m.number_of_vertices();
+  std::vector<char> background(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    background[i] = !seg.relief[i] && m.valence(i) > 0;
+  int count = 0;
+  const std::vector<int> c = connected_components(m, background, &count);
+  if(count < 2)
+    return;
+  const std::vector<double> area = component_areas(m, c, count);
+  std::vector<char> open(std::size_t(count) + 1, 0);
+  open[1] = 1;
+  for(std::size_t i = 0; i < n; ++i)
+    if(c[i] > 0 && m.on_border[i])
+      open[std::size_t(c[i])] = 1;
+  const double crest_area = pi * std::pow(detail_scale / 4., 2);
+  for(std::size_t i = 0; i < n; ++i)
+    if(c[i] > 0 && !open[std::size_t(c[i])] && area[std::size_t(c[i])] < crest_area)
+    {
+      seg.relief[i] = 1;
+      ++seg.number_of_relief;
+    }
+}
+
 inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m, const std::vector<double>& heights,
                                                            const std::vector<int>& components, int count)
 {
@@ -1209,6 +1242,7 @@ Extraction_output extract_at_scale(const Mesh_arrays& input, const Extraction_op
     {
       keep_significant_relief(input, out.heights, out.segmentation, out.detail_scale > 0.);
       drop_regions_within_detail(input, out.detail_scale, out.segmentation);
+      fill_holes_within_detail(input, out.detail_scale, out.segmentation);
     }
     out.components = connected_components(input, out.segmentation.relief, &out.number_of_components);
     add_warnings(input, out);
