@@ -595,9 +595,15 @@ TEST(ScanInput, EnclosedHolesNoWiderThanACrestOfTheDetailAreFilled)
 {
   namespace RI = CGAL::Relief::internal;
   const RS::Ground_truth g = RS::generate(RS::labelled_case(RS::Base::plane, RS::Shape::none, false, 100));
-  const RI::Mesh_context<Mesh> context(g.mesh, get(CGAL::vertex_point, g.mesh));
+  // beside the patch a tiny closed shell of its own, which no relief touches
+  Mesh with_shell = g.mesh;
+  const std::size_t patch_vertices = num_vertices(g.mesh);
+  CGAL::make_tetrahedron(RS::Point(-0.5, -0.5, 1.), RS::Point(-0.49, -0.5, 1.), RS::Point(-0.5, -0.49, 1.),
+                         RS::Point(-0.5, -0.5, 1.01), with_shell);
+  const RI::Mesh_context<Mesh> context(with_shell, get(CGAL::vertex_point, with_shell));
   const RI::Mesh_arrays& m = context.arrays;
   const std::size_t n = m.number_of_vertices();
+  ASSERT_EQ(n, patch_vertices + 4);
   const double edge = m.mean_edge_length;
   // a disc with a hole of one vertex and a hole of two rings around another
   // vertex, and a strip along the boundary with a notch of one boundary vertex
@@ -633,6 +639,8 @@ TEST(ScanInput, EnclosedHolesNoWiderThanACrestOfTheDetailAreFilled)
   RI::fill_holes_within_detail(m, 12. * edge, twelve);
   EXPECT_FALSE(twelve.relief[notch]);
   EXPECT_EQ(twelve.number_of_relief, seg.number_of_relief + 1 + patch_size);
+  for(std::size_t i = patch_vertices; i < n; ++i)
+    EXPECT_FALSE(twelve.relief[i]);
   // without detail nothing is filled
   RI::Segmentation_output none = seg;
   RI::fill_holes_within_detail(m, 0., none);

@@ -465,8 +465,9 @@ inline void drop_regions_within_detail(const Mesh_arrays& m, double detail_scale
 /// fine detail join the relief: there a trough of the texture sinks a relief's
 /// low part (the saddle between two overlapping domes) under the threshold,
 /// and the relief, found on the surface without that detail, cannot enclose a
-/// background that narrow. The largest background region and those reaching
-/// the boundary stay.
+/// background that narrow. The largest background region, those reaching
+/// the boundary and those the relief does not touch (a small part of the mesh
+/// of its own) stay.
 inline void fill_holes_within_detail(const Mesh_arrays& m, double detail_scale, Segmentation_output& seg)
 {
   if(!(detail_scale > 0.) || seg.number_of_relief == 0)
@@ -482,12 +483,20 @@ inline void fill_holes_within_detail(const Mesh_arrays& m, double detail_scale, 
   const std::vector<double> area = component_areas(m, c, count);
   std::vector<char> open(std::size_t(count) + 1, 0);
   open[1] = 1;
+  std::vector<char> enclosed(std::size_t(count) + 1, 0);
   for(std::size_t i = 0; i < n; ++i)
-    if(c[i] > 0 && m.on_border[i])
+  {
+    if(c[i] == 0)
+      continue;
+    if(m.on_border[i])
       open[std::size_t(c[i])] = 1;
+    for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
+      if(seg.relief[m.ring[k]])
+        enclosed[std::size_t(c[i])] = 1;
+  }
   const double crest_area = pi * std::pow(detail_scale / 4., 2);
   for(std::size_t i = 0; i < n; ++i)
-    if(c[i] > 0 && !open[std::size_t(c[i])] && area[std::size_t(c[i])] < crest_area)
+    if(c[i] > 0 && enclosed[std::size_t(c[i])] && !open[std::size_t(c[i])] && area[std::size_t(c[i])] < crest_area)
     {
       seg.relief[i] = 1;
       ++seg.number_of_relief;
