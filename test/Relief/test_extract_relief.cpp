@@ -551,14 +551,13 @@ TEST(ScanInput, RegionsNoWiderThanACrestOfTheDetailAreDropped)
   const std::size_t n = m.number_of_vertices();
   const double edge = m.mean_edge_length;
   // a disc, a lone vertex and a patch of two rings around another vertex
-  const auto nearest = [&](double x, double y) { return nearest_vertex(m, x, y); };
   RI::Segmentation_output seg;
   seg.relief.assign(n, 0);
   std::vector<char> patch(n, 0), disc(n, 0);
   for(std::size_t i = 0; i < n; ++i)
     disc[i] = std::hypot(m.points[i].x(), m.points[i].y()) < 0.3;
-  const std::size_t lone = nearest(0.7, 0.7);
-  patch[nearest(-0.7, 0.7)] = 1;
+  const std::size_t lone = nearest_vertex(m, 0.7, 0.7);
+  patch[nearest_vertex(m, -0.7, 0.7)] = 1;
   patch = RI::dilate(m, patch, 2);
   for(std::size_t i = 0; i < n; ++i)
     seg.relief[i] = disc[i] || patch[i] || i == lone;

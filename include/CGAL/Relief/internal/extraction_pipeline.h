@@ -444,12 +444,15 @@ inline std::vector<double> component_areas(const Mesh_arrays& m, const std::vect
   return area;
 }
 
+/// The area of a crest of fine detail of wavelength `detail_scale`: the crests
+/// are half as wide as the wavelength, a disc of area pi (detail_scale / 4)^2.
+inline double crest_area(double detail_scale) { return pi * std::pow(detail_scale / 4., 2); }
+
 /// Relief regions no wider than a crest of the fine detail go back to the
-/// background: a texture of wavelength `detail_scale` has crests half as wide,
-/// a disc of area pi (detail_scale / 4)^2, and where the base is a little off
-/// such a crest stands above the level alone (one vertex beside a lowered ring
-/// on waves under periodic texture at 22,500 vertices). The relief was found
-/// on the surface without that detail, so a relief is wider.
+/// background: where the base is a little off, such a crest stands above the
+/// level alone (one vertex beside a lowered ring on waves under periodic
+/// texture at 22,500 vertices). The relief was found on the surface without
+/// that detail, so a relief is wider.
 inline void drop_regions_within_detail(const Mesh_arrays& m, double detail_scale, Segmentation_output& seg)
 {
   if(!(detail_scale > 0.) || seg.number_of_relief == 0)
@@ -457,8 +460,8 @@ inline void drop_regions_within_detail(const Mesh_arrays& m, double detail_scale
   int count = 0;
   const std::vector<int> c = connected_components(m, seg.relief, &count);
   const std::vector<double> area = component_areas(m, c, count);
-  const double crest_area = pi * std::pow(detail_scale / 4., 2);
-  drop_components(c, [&](int k) { return area[std::size_t(k)] < crest_area; }, seg);
+  const double crest = crest_area(detail_scale);
+  drop_components(c, [&](int k) { return area[std::size_t(k)] < crest; }, seg);
 }
 
 /// Background regions enclosed by the relief and no wider than a crest of the
@@ -481,26 +484,27 @@ inline void fill_holes_within_detail(const Mesh_arrays& m, double detail_scale, 
   if(count < 2)
     return;
   const std::vector<double> area = component_areas(m, c, count);
-  std::vector<char> open(std::size_t(count) + 1, 0);
-  open[1] = 1;
-  std::vector<char> enclosed(std::size_t(count) + 1, 0);
+  const double crest = crest_area(detail_scale);
+  std::vector<char> touches_relief(std::size_t(count) + 1, 0), open(std::size_t(count) + 1, 0);
+  open[1] = 1; // the largest
   for(std::size_t i = 0; i < n; ++i)
   {
-    if(c[i] == 0)
+    const std::size_t k = std::size_t(c[i]);
+    if(k == 0)
       continue;
-    if(m.on_border[i])
-      open[std::size_t(c[i])] = 1;
-    for(std::size_t k = m.ring_begin[i]; k < m.ring_begin[i + 1]; ++k)
-      if(seg.relief[m.ring[k]])
-        enclosed[std::size_t(c[i])] = 1;
+    open[k] |= m.on_border[i];
+    for(std::size_t r = m.ring_begin[i]; r < m.ring_begin[i + 1] && !touches_relief[k]; ++r)
+      touches_relief[k] = seg.relief[m.ring[r]] != 0;
   }
-  const double crest_area = pi * std::pow(detail_scale / 4., 2);
   for(std::size_t i = 0; i < n; ++i)
-    if(c[i] > 0 && enclosed[std::size_t(c[i])] && !open[std::size_t(c[i])] && area[std::size_t(c[i])] < crest_area)
+  {
+    const std::size_t k = std::size_t(c[i]);
+    if(k > 0 && touches_relief[k] && !open[k] && area[k] < crest)
     {
       seg.relief[i] = 1;
       ++seg.number_of_relief;
     }
+  }
 }
 
 inline std::vector<Component_summary> summarize_components(const Mesh_arrays& m, const std::vector<double>& heights,
